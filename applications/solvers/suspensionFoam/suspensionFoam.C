@@ -36,6 +36,7 @@ Description
 #include "fvOptions.H"
 #include "immersedBoundary.H"
 #include "particleSuspension.H"
+#include "clockTime.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -65,6 +66,12 @@ int main(int argc, char *argv[])
 
     // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
+    // Wall time per stage of the step, reported at the end (where the
+    // time goes: benchmarks/ibmOverhead)
+    clockTime stageClock;
+    scalar tGeometry = 0, tFluid = 0, tParticles = 0, tWrite = 0;
+    label nSteps = 0;
+
     Info<< "\nStarting time loop\n" << endl;
 
     while (runTime.run())
@@ -76,6 +83,8 @@ int main(int argc, char *argv[])
         ++runTime;
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
+        ++nSteps;
+        stageClock.timeIncrement();
 
         // 1. DEM state -> immersed boundary (geometry at the old time)
         if (suspension)
@@ -84,6 +93,8 @@ int main(int argc, char *argv[])
             ib->update(suspension->ibParticles());
             ib->imposeTargetVelocity(U);
         }
+
+        tGeometry += stageClock.timeIncrement();
 
         // 2. Pressure-velocity PIMPLE corrector loop, with forcing
         while (pimple.loop())
@@ -102,6 +113,8 @@ int main(int argc, char *argv[])
             }
         }
 
+        tFluid += stageClock.timeIncrement();
+
         // 3. + 4. hydrodynamic loads -> DEM sub-steps over this fluid step
         if (suspension)
         {
@@ -112,10 +125,29 @@ int main(int argc, char *argv[])
             );
         }
 
+        tParticles += stageClock.timeIncrement();
+
         // 5. fields, restart state, function objects
         runTime.write();
+        tWrite += stageClock.timeIncrement();
 
         runTime.printExecutionTime(Info);
+    }
+
+    if (nSteps)
+    {
+        const scalar total = tGeometry + tFluid + tParticles + tWrite;
+        auto row = [&](const char* name, const scalar t)
+        {
+            Info<< "    " << name << ": " << t/nSteps << " s/step ("
+                << 100*t/max(total, VSMALL) << " %)" << nl;
+        };
+        Info<< "Wall time per step over " << nSteps << " steps (this rank):"
+            << nl;
+        row("particle geometry and target velocity", tGeometry);
+        row("fluid PIMPLE loop with forcing       ", tFluid);
+        row("hydrodynamic loads and DEM sub-steps ", tParticles);
+        row("output and function objects         ", tWrite);
     }
 
     Info<< "End\n" << endl;

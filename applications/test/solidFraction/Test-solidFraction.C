@@ -37,7 +37,7 @@ int main(int argc, char *argv[])
     const label nSamples = args.getOrDefault<label>("samples", 20);
     const scalar tol = args.getOrDefault<scalar>("tolerance", 5e-3);
 
-    immersedBoundary ib(mesh, dictionary());
+    immersedBoundary ib(mesh, dictionary(), 1e-6);    // (nu: unused for volumes)
     const scalar h = ib.cellSize();
     const scalar R = 0.5*dOverH*h;
     const scalar exact = 4.0/3.0*constant::mathematical::pi*pow3(R);

@@ -8,11 +8,13 @@
 #include "addToRunTimeSelectionTable.H"
 #include "mathematicalConstants.H"
 #include "OSspecific.H"
+#include "IFstream.H"
 
 #include "dem/System.hpp"
 
 #include <cmath>
 #include <iomanip>
+#include <sstream>
 
 namespace Foam
 {
@@ -68,6 +70,10 @@ Foam::functionObjects::shearCellRheometry::shearCellRheometry
     samples_(columns_.size())
 {
     read(dict);
+    if (Pstream::master())
+    {
+        readEarlierSamples();       // (the summary is the master's)
+    }
 }
 
 
@@ -230,6 +236,74 @@ void Foam::functionObjects::shearCellRheometry::writeSummary() const
         << strain[min(first, n - 1)] << " to " << strain[max(last - 1, label(0))]
         << (detected ? " (transient detected)" : "") << ", summary "
         << dir/"summary.json" << endl;
+}
+
+
+void Foam::functionObjects::shearCellRheometry::readEarlierSamples()
+{
+    const fileName dir(time_.globalPath()/"postProcessing"/name());
+    const scalar t0 = time_.startTime().value();
+    const scalar tol = 0.5*time_.deltaTValue();
+
+    // Earlier start times, in order
+    DynamicList<instant> starts;
+    for (const fileName& sub : readDir(dir, fileName::DIRECTORY))
+    {
+        scalar t;
+        if (readScalar(sub, t) && t < t0 - tol)
+        {
+            starts.append(instant(t, sub));
+        }
+    }
+    Foam::sort(starts);
+
+    label nRead = 0;
+    forAll(starts, k)
+    {
+        // Rows of run k count up to the start of the next run (or of this one)
+        const scalar until = (k + 1 < starts.size() ? starts[k + 1].value() : t0);
+        const fileName file(dir/starts[k].name()/"rheology.dat");
+        IFstream is(file);
+        string line;
+        while (is.good() && is.getLine(line).good())
+        {
+            if (line.empty() || line[0] == '#')
+            {
+                continue;
+            }
+            std::istringstream ls(line);
+            List<scalar> row(columns_.size());
+            bool complete = true;
+            for (scalar& x : row)
+            {
+                complete = complete && bool(ls >> x);
+            }
+            if (!complete)
+            {
+                WarningInFunction
+                    << "Unreadable sample in " << file << ": '" << line
+                    << "' (expected " << columns_.size() << " columns);"
+                    << " the rest of the file is skipped" << endl;
+                break;
+            }
+            if (row[0] > until + tol)
+            {
+                break;
+            }
+            forAll(row, c)
+            {
+                samples_[c].append(row[c]);
+            }
+            ++nRead;
+        }
+    }
+    if (nRead)
+    {
+        Info<< type() << " " << name() << ": " << nRead << " samples of the"
+            << " earlier run(s) up to t = " << time_.timeName(t0)
+            << " join the summary"
+            << endl;
+    }
 }
 
 

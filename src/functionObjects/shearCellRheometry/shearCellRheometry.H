@@ -27,6 +27,8 @@ Description
       postProcessing/<name>/<startTime>/rheology.dat   (time series)
       postProcessing/<name>/summary.json  (at the end: mean and standard
       error of every quantity over the steady window)
+    A restarted run writes a new <startTime>/rheology.dat; its summary also
+    covers the earlier runs' samples up to the restart time.
 
 Usage
     rheology
@@ -86,6 +88,11 @@ class shearCellRheometry
         List<scalar> measure(const particleSuspension& s) const;
 
         void writeSummary() const;
+
+        //- After a restart: the samples of the earlier runs up to this
+        //  run's start time, from their rheology.dat files, so that the
+        //  summary covers the whole history
+        void readEarlierSamples();
 
 public:
 

@@ -10,7 +10,8 @@
 Foam::immersedBoundary::immersedBoundary
 (
     const fvMesh& mesh,
-    const dictionary& dict
+    const dictionary& dict,
+    const scalar nu
 )
 :
     mesh_(mesh),
@@ -68,7 +69,8 @@ Foam::immersedBoundary::immersedBoundary
         dimensionedScalar(inv(dimTime), Zero)
     ),
     betaMax_(1e6),
-    sharpness_(dict.getOrDefault<scalar>("interfaceSharpness", 1)),
+    nu_(nu),
+    penaltyNumber_(dict.getOrDefault<scalar>("interfacePenalty", 20)),
     alphaForcing_(mesh.nCells(), 0),
     forcing_
     (
@@ -89,18 +91,25 @@ Foam::immersedBoundary::immersedBoundary
 {
     for (const entry& e : dict)
     {
-        if (e.keyword() != "interfaceSharpness")
+        if (e.keyword() != "interfacePenalty")
         {
             FatalIOErrorInFunction(dict)
                 << "Unknown keyword '" << e.keyword() << "' in " << dict.name()
-                << "; allowed: (interfaceSharpness)" << exit(FatalIOError);
+                << "; allowed: (interfacePenalty)" << exit(FatalIOError);
         }
     }
-    if (!(sharpness_ >= 1))
+    if (!(penaltyNumber_ > 0 && penaltyNumber_ < 1e6))
     {
         FatalIOErrorInFunction(dict)
-            << "Entry 'interfaceSharpness' in " << dict.name() << " = "
-            << sharpness_ << " must be >= 1" << exit(FatalIOError);
+            << "Entry 'interfacePenalty' in " << dict.name() << " = "
+            << penaltyNumber_ << " must be positive (and < 1e6)"
+            << exit(FatalIOError);
+    }
+    if (!(nu_ > 0))
+    {
+        FatalErrorInFunction
+            << "Kinematic viscosity " << nu_ << " must be positive"
+            << exit(FatalError);
     }
 
     const pointField& pts = mesh.points();
@@ -135,6 +144,20 @@ Foam::immersedBoundary::immersedBoundary
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::scalar Foam::immersedBoundary::brinkmanRatio
+(
+    const scalar alphaS,
+    const scalar A
+) const
+{
+    if (alphaS >= 1 - SMALL)
+    {
+        return betaMax_;
+    }
+    return min(penaltyNumber_*alphaS/(1 - alphaS)*nu_/(h_*h_*A), betaMax_);
+}
+
 
 void Foam::immersedBoundary::coverImage
 (
@@ -239,8 +262,16 @@ void Foam::immersedBoundary::update(const UList<ibParticle>& particles)
     {
         Utarget_[celli] /= alphaSum_[celli];
         alphaS_[celli] = min(alphaSum_[celli], scalar(1));
-        alphaForcing_[celli] =
-            max(min(0.5 + sharpness_*(alphaS_[celli] - 0.5), scalar(1)), scalar(0));
+    }
+
+    // Forcing weight for the start-of-step blend, from the diagonal of the
+    // momentum matrix estimated as 1/dt + 6 nu/h^2 (Euler, uniform cells);
+    // addPenalty() recomputes it from the assembled matrix
+    const scalar Aestimate = 1/mesh_.time().deltaTValue() + 6*nu_/(h_*h_);
+    for (const label celli : solidCells_)
+    {
+        const scalar r = brinkmanRatio(alphaS_[celli], Aestimate);
+        alphaForcing_[celli] = r/(1 + r);
     }
     alphaS_.correctBoundaryConditions();
 }
@@ -304,9 +335,9 @@ void Foam::immersedBoundary::addPenalty(fvVectorMatrix& UEqn)
     const volScalarField A(UEqn.A());
     for (const label celli : solidCells_)
     {
-        const scalar a = alphaForcing_[celli];
-        const scalar ratio = a < 1 ? min(a/(1 - a), betaMax_) : betaMax_;
-        beta_[celli] = A[celli]*ratio;
+        const scalar r = brinkmanRatio(alphaS_[celli], A[celli]);
+        alphaForcing_[celli] = r/(1 + r);
+        beta_[celli] = A[celli]*r;
     }
     beta_.correctBoundaryConditions();
     UEqn += fvm::Sp(beta_, UEqn.psi()) - beta_*Utarget_;

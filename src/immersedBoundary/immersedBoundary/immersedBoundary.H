@@ -16,16 +16,23 @@ Description
          u_t = U_p + omega_p x (x - x_p) in those cells.
       2. In each PIMPLE outer iteration:
          - the momentum predictor is solved with the forcing as an
-           implicit penalty towards u_t (addPenalty: beta (u_t - U),
-           beta = A min(alpha_s/(1 - alpha_s), 1e6), a Brinkman-type term,
-           cf. Angot, Bruneau & Fabrie 1999), which returns the
-           solid-fraction blend U = (1 - alpha_s) U_fluid + alpha_s u_t
-           for any viscous number nu dt/h^2, so the fluid next to the
-           particle sees the particle's velocity;
+           implicit penalty towards u_t (addPenalty: beta (u_t - U)), a
+           Brinkman term (cf. Angot, Bruneau & Fabrie 1999) of strength
+              beta = C alpha_s/(1 - alpha_s) nu/h^2   (interface cells),
+              beta = 1e6 A                           (alpha_s = 1),
+           which returns the blend U = (1 - alpha_f) U_fluid + alpha_f u_t
+           with alpha_f = beta/(A + beta). The interface's Brinkman drag
+           is set in units of the viscous rate nu/h^2, not of the matrix
+           diagonal A ~ 1/dt + 6 nu/h^2, so the sphere's hydrodynamic
+           radius does not depend on the time step (with alpha_f = alpha_s
+           the drag in a sphere array changed by 2.6 % between nu dt/h^2 = 5
+           and 0.5 at d/h = 6);
+           C = 20 was calibrated on Zick & Homsy's drag at d/h = 10
+           (doc/immersedBoundary.md);
          - computeForcing(UEqn, gradp) then sets the explicit forcing
            density that makes the (unpenalised) discrete momentum equation
            A U = H - grad(p) + f return u_t in solid cells,
-              f = alpha_s (A u_t - H + grad(p))
+              f = alpha_f (A u_t - H + grad(p))
            (the fictitious-domain direct forcing of Uhlmann 2005 eq. 13 and
            Kempe & Froehlich 2012 eq. 9, written for the implicit FV
            matrix), and addForcingFlux adds rAU f to HbyA before its flux is
@@ -144,14 +151,24 @@ private:
         //- Largest alpha/(1 - alpha) used in beta (cells with alpha -> 1)
         scalar betaMax_;
 
-        //- Sharpness s of the forcing weight: the forcing uses
-        //  alpha_f = clamp(1/2 + s (alpha_s - 1/2), 0, 1) instead of
-        //  alpha_s. s = 1 is the plain solid-fraction blend, whose
-        //  no-slip surface sits inside the sphere (Stokes drag is
-        //  under-predicted by 6 % at d/h = 10, doc/immersedBoundary.md);
-        //  s > 1 narrows the blended shell symmetrically about the
-        //  alpha = 1/2 level, keeping the enclosed volume.
-        scalar sharpness_;
+        //- Kinematic viscosity of the fluid [m^2/s]
+        scalar nu_;
+
+        //- Interface penalty number C: in a partly solid cell the forcing
+        //  acts, at steady state, as a Brinkman drag
+        //      beta (u_t - u),  beta = C alpha_s/(1 - alpha_s) nu/h^2,
+        //  whatever the time step: the forcing weight is
+        //      alpha_f = r/(1 + r),  r = beta/A = C alpha_s/(1 - alpha_s) nu/(h^2 A)
+        //  (A the diagonal of the momentum matrix, 1/dt + 6 nu/h^2 on
+        //  uniform cells with Euler). The plain blend alpha_f = alpha_s is
+        //  r = alpha_s/(1 - alpha_s): its Brinkman drag grows as 1/dt, so the
+        //  hydrodynamic radius of a sphere shrank or grew with the time step
+        //  (doc/immersedBoundary.md).
+        scalar penaltyNumber_;
+
+        //- Brinkman ratio beta/A of a partly solid cell for the matrix
+        //  diagonal A
+        scalar brinkmanRatio(const scalar alphaS, const scalar A) const;
 
         //- Forcing weight alpha_f per cell
         scalarField alphaForcing_;
@@ -196,8 +213,14 @@ public:
     // Constructors
 
         //- Construct for a mesh (collective), with the options
-        //      interfaceSharpness  s;   // default 1 (see alphaForcing_)
-        immersedBoundary(const fvMesh& mesh, const dictionary& dict);
+        //      interfacePenalty  C;   // default: see penaltyNumber_
+        //  and the fluid's kinematic viscosity nu
+        immersedBoundary
+        (
+            const fvMesh& mesh,
+            const dictionary& dict,
+            const scalar nu
+        );
 
 
     // Member functions
@@ -206,7 +229,7 @@ public:
         void update(const UList<ibParticle>& particles);
 
         //- Blend the velocity of the covered cells towards the target,
-        //  U += alpha_s (u_t - U), at the start of a step. The old-time
+        //  U += alpha_f (u_t - U), at the start of a step. The old-time
         //  field is kept, so ddt(U) still sees u^n; what changes is the
         //  neighbour velocity inside H(U): without it the forcing would also
         //  fight the viscous coupling to stale neighbour values inside the

@@ -56,7 +56,7 @@ Foam::particleSuspension::particleSuspension
             IOobject::NO_WRITE
         )
     ),
-    ib_(mesh, dict_.subOrEmptyDict("immersedBoundary")),
+    ib_(mesh, dict_.subOrEmptyDict("immersedBoundary"), kinematicViscosity),
     rhoFluid_(0),
     etaFluid_(0),
     dem_(),

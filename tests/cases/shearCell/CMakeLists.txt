@@ -1,4 +1,11 @@
 # Tiny shear cell: rheology.dat / summary.json well-formed and consistent
 add_test(NAME case.shearCell.rheometry
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runCase ${CMAKE_CURRENT_BINARY_DIR}/tiny)
-set_tests_properties(case.shearCell.rheometry PROPERTIES TIMEOUT 900)
+# The same cell stopped at step 50 and restarted: rheology and summary equal
+add_test(NAME case.shearCell.restart
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runRestart ${CMAKE_CURRENT_BINARY_DIR}/tinyRestart
+                 ${CMAKE_CURRENT_BINARY_DIR}/tiny)
+set_tests_properties(case.shearCell.rheometry PROPERTIES TIMEOUT 900
+    FIXTURES_SETUP tinyShearCell)
+set_tests_properties(case.shearCell.restart PROPERTIES TIMEOUT 900
+    FIXTURES_REQUIRED tinyShearCell)

@@ -15,6 +15,17 @@ add_test(NAME validation.shearRotation
 add_test(NAME validation.parallelPeriodic
          COMMAND ${run} ${work}/parallelPeriodic parallelPeriodic -steps 100)
 
+# Stokes drag in a simple-cubic array vs Zick & Homsy (1982), c = 0.027 and
+# 0.125, within 5 %, at d/h = 8 (the tutorial's default is 10; the forcing
+# radius shift was calibrated on c = 0.027 at d/h = 10 only)
+add_test(NAME validation.zickHomsy
+         COMMAND ${run} ${work}/zickHomsy zickHomsy -dOverH 8)
+# ten Cate settling sphere, Re = 1.5, at D/h = 6 and up to t = 1 s (the
+# tutorial runs D/h = 12 to 1.5 s): maximum settling velocity within 5 %
+add_test(NAME validation.tenCate
+         COMMAND ${run} ${work}/tenCate tenCate -dOverH 6 -endTime 1.0)
+
 set_tests_properties(validation.densityRatioOne validation.shearRotation
+    validation.zickHomsy validation.tenCate
     PROPERTIES TIMEOUT 600)
 set_tests_properties(validation.parallelPeriodic PROPERTIES TIMEOUT 600 PROCESSORS 2)

@@ -4,31 +4,45 @@
 # step of suspensionFoam (871 + 98 spheres, d/h = 8, 80 x 85 x 80 cells)
 # against plain pimpleFoam on the same case (same mesh, schemes, solvers,
 # tolerances, boundary conditions; no constant/suspensionProperties),
-# serial and on 2 ranks. Medians over the timed steps (the first 3 steps
-# are start-up and not timed). Writes results.json.
-#   ./run.sh [STEPS]   (default 12)
+# serially and on 2 ranks.
+#
+# Both solvers start from the same developed flow: suspensionFoam first runs
+# WARM steps from rest (the start-up solves from a fluid at rest are not
+# representative), and every timed run continues from that state (U, p,
+# wall velocities; suspensionFoam also its particle restart state). Medians
+# over the STEPS timed steps after the first one. Writes results.json and
+# the stage breakdown that suspensionFoam prints at the end.
+#   ./run.sh [STEPS [WARM]]   (defaults 12 and 20)
 #------------------------------------------------------------------------------
 set -eo pipefail
 cd "$(dirname "$0")"
 here=$(pwd -P)
 . "$here/../../etc/bashrc"
 steps=${1:-12}
+warm=${2:-20}
+dt=6e-5
 work="$here/work"
 rm -rf "$work"; mkdir -p "$work"
 
-# The paper's cell at d/h = 8
+# The paper's cell at d/h = 8, developed over WARM steps
 base="$work/base"
 cp -r "$SUSPENSIONFOAM_DIR/tutorials/shearCellPaper" "$base"
 ( cd "$base"
   ./Allclean > /dev/null
   foamDictionary -entry cellsPerD -set 8 system/shearCellDict > /dev/null
-  foamDictionary -entry deltaT -set 6e-5 system/controlDict > /dev/null
-  foamDictionary -entry endTime -set "$(awk "BEGIN{print $steps*6e-5}")" system/controlDict > /dev/null
-  foamDictionary -entry writeInterval -set 100000 system/controlDict > /dev/null
+  foamDictionary -entry deltaT -set $dt system/controlDict > /dev/null
+  foamDictionary -entry endTime -set "$(awk "BEGIN{print $warm*$dt}")" system/controlDict > /dev/null
+  foamDictionary -entry writeInterval -set "$warm" system/controlDict > /dev/null
   foamDictionary -entry functions -remove system/controlDict > /dev/null
   cp -r 0.orig 0
   shearCellSetup > log.shearCellSetup 2>&1
-  blockMesh > log.blockMesh 2>&1 )
+  blockMesh > log.blockMesh 2>&1
+  suspensionFoam > log.warmUp 2>&1
+  rm -rf 0
+  foamDictionary -entry endTime -set "$(awk "BEGIN{print ($warm + $steps + 1)*$dt}")" system/controlDict > /dev/null
+  foamDictionary -entry writeInterval -set 100000 system/controlDict > /dev/null ) \
+    || { echo "warm-up failed: see $base/log.*"; exit 1; }
+echo "warm-up: $warm steps done"
 
 for solver in pimpleFoam suspensionFoam
 do
@@ -37,15 +51,8 @@ do
         run="$work/${solver}_np$np"
         cp -r "$base" "$run"
         ( cd "$run"
-          if [ "$solver" = pimpleFoam ]
-          then
-              # same flow without particles: walls at -+U/2 as the coupling sets them
-              rm constant/suspensionProperties
-              U=$(foamDictionary -entry U -value constant/shearCellInfo)
-              half=$(awk "BEGIN{print 0.5*$U}")
-              foamDictionary -entry boundaryField/bottomWall/value -set "uniform (-$half 0 0)" 0/U > /dev/null
-              foamDictionary -entry boundaryField/topWall/value -set "uniform ($half 0 0)" 0/U > /dev/null
-          fi
+          # pimpleFoam: the same flow field and wall velocities, no particles
+          [ "$solver" = pimpleFoam ] && rm constant/suspensionProperties
           if [ "$np" = 1 ]
           then
               $solver > log.run 2>&1
@@ -65,8 +72,10 @@ import json, os, re, statistics, sys
 work = sys.argv[1]
 def per_step(log):
     t = [float(x) for x in re.findall(r"^ExecutionTime = ([0-9.eE+-]+) s", open(log).read(), re.M)]
-    d = [b - a for a, b in zip(t, t[1:])][2:]          # drop start-up steps
+    d = [b - a for a, b in zip(t, t[1:])]      # the first step (set-up) is dropped
     return statistics.median(d), len(d)
+def p_iterations(log):
+    return sum(int(n) for n in re.findall(r"Solving for p, .*No Iterations (\d+)", open(log).read()))
 cells = int(re.search(r"nCells:\s+(\d+)", open(os.path.join(work, "base", "log.blockMesh")).read()).group(1))
 particles = sum(1 for l in open(os.path.join(work, "base", "constant", "shearCellParticles"))
                 if l.strip() and not l.startswith("#"))
@@ -75,8 +84,13 @@ for np_ in (1, 2):
     key = "serial" if np_ == 1 else "np2"
     p, n1 = per_step(os.path.join(work, f"pimpleFoam_np{np_}", "log.run"))
     s, n2 = per_step(os.path.join(work, f"suspensionFoam_np{np_}", "log.run"))
-    runs[key] = {"pimpleFoam": p, "suspensionFoam": s, "ratio": s / p, "timedSteps": min(n1, n2)}
+    runs[key] = {"pimpleFoam": p, "suspensionFoam": s, "ratio": s / p, "timedSteps": min(n1, n2),
+                 "pressureIterations": {sv: p_iterations(os.path.join(work, f"{sv}_np{np_}", "log.run"))
+                                        for sv in ("pimpleFoam", "suspensionFoam")}}
     print(f"{key}: pimpleFoam {p:.3f} s/step, suspensionFoam {s:.3f} s/step, ratio {s / p:.3f}")
+    log = open(os.path.join(work, f"suspensionFoam_np{np_}", "log.run")).read()
+    stages = log[log.rfind("Wall time per step"):log.rfind("End")]
+    print("  suspensionFoam " + stages.strip().replace("\n", "\n  "))
 out = {"cells": cells, "particles": particles, "runs": runs,
        "loadAverage": open("/proc/loadavg").read().split()[:3]}
 json.dump(out, open(os.path.join(os.path.dirname(work), "results.json"), "w"), indent=1)
