@@ -28,6 +28,13 @@ volVectorField U
     mesh
 );
 
+// Coupled patch values as the running solver holds them (neighbour-cell
+// values): decomposePar writes interpolated face values there, and the
+// old-time copy the first step takes would otherwise keep them, so a serial
+// run continued on N ranks would not follow the N-rank run.
+U.correctBoundaryConditions();
+p.correctBoundaryConditions();
+
 #include "createPhi.H"
 
 label pRefCell = 0;
@@ -58,14 +65,20 @@ immersedBoundary* ib = nullptr;
     );
     if (suspensionHeader.typeHeaderOk<IOdictionary>(true))
     {
-        suspension.reset
-        (
-            new particleSuspension
-            (
-                mesh,
-                laminarTransport.nu()().weightedAverage(mesh.V()).value()
-            )
-        );
+        // The coupling needs one Newtonian viscosity. Taken as the extreme
+        // of the field, not as an average: a sum over the cells rounds
+        // differently on different rank counts, and the DEM restart check
+        // compares the viscosity bit for bit.
+        const scalarField nuCells(laminarTransport.nu()().primitiveField());
+        const scalar nuMax = gMax(nuCells), nuMin = gMin(nuCells);
+        if (nuMax > nuMin*(1 + 1e-12))
+        {
+            FatalErrorInFunction
+                << "The particle coupling needs a uniform (Newtonian) viscosity;"
+                << " constant/transportProperties gives nu from " << nuMin
+                << " to " << nuMax << " m^2/s" << exit(FatalError);
+        }
+        suspension.reset(new particleSuspension(mesh, nuMax));
         ib = &suspension->ib();
     }
     else

@@ -23,7 +23,7 @@ Foam::immersedBoundary::immersedBoundary
     maxCellReach_(0),
     periodic_(mesh),
     levelSet_(),
-    h_(Foam::cbrt(gAverage(mesh.V().field()))),
+    h_(Foam::cbrt(gMin(mesh.V().field()))),
     cellReach_(mesh.nCells(), 0),
     particles_(),
     covers_(),
@@ -132,7 +132,8 @@ Foam::immersedBoundary::immersedBoundary
         WarningInFunction
             << "Cell sizes vary from " << hMin << " to " << hMax
             << " m: the solid-fraction volume calibration assumes uniform"
-            << " cubic cells (h = " << h_ << " m) and is approximate here."
+            << " cubic cells (h = " << h_ << " m, the smallest) and is"
+            << " approximate where the particles meet larger cells."
             << endl;
     }
 

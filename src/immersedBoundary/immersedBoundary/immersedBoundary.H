@@ -120,8 +120,11 @@ private:
 
         levelSetSolidFraction levelSet_;
 
-        //- Cell size h = cbrt(V) (uniform cubic cells assumed for the
-        //  level-set calibration; see levelSetSolidFraction)
+        //- Cell size h = cbrt(min V) (uniform cubic cells assumed for the
+        //  level-set calibration; see levelSetSolidFraction). The minimum,
+        //  not the mean: a mean rounds differently on different rank
+        //  counts, and h sets DEM parameters (the lubrication cut-off) that
+        //  a restart compares bit for bit.
         scalar h_;
 
         //- Largest distance from each cell centre to its corners

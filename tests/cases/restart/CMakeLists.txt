@@ -2,3 +2,7 @@
 add_test(NAME case.restart.exact
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runCase ${CMAKE_CURRENT_BINARY_DIR}/work)
 set_tests_properties(case.restart.exact PROPERTIES TIMEOUT 300)
+# Restart after decomposePar: 20 serial + 20 steps on 2 ranks = 40 serial
+add_test(NAME case.restart.parallel
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runParallelRestart ${CMAKE_CURRENT_BINARY_DIR}/parallel)
+set_tests_properties(case.restart.parallel PROPERTIES TIMEOUT 300 PROCESSORS 2)

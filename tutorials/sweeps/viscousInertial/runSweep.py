@@ -35,7 +35,7 @@ INERTIAL = 0.1                     # I of every point: P = rho_p (gammaDot d / I
 # eta_f / water -> Stokes numbers covering St 0.01-300 (seed paper)
 FULL = {10: (3, 10, 30, 100, 300), 100: (0.3, 1, 3, 10, 30), 1000: (0.01, 0.03, 0.1, 0.3, 1, 3)}
 FRICTION = (0.15, 0.5, 0.8)
-QUICK = [(10, 10, 0.15), (10, 30, 0.15), (10, 100, 0.15)]
+QUICK = [(10, 10, 0.15), (10, 30, 0.15), (10, 100, 0.15), (10, 300, 0.15)]
 
 
 def foam_set(case, entry, value, path):
@@ -56,7 +56,7 @@ def point_setup(eta_ratio, st, mu_f, strain):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("-quick", action="store_true", help="three cheap points (St 10-100, mu_f 0.15)")
+    ap.add_argument("-quick", action="store_true", help="four cheap points (St 10-300, mu_f 0.15)")
     ap.add_argument("-parallel", type=int, default=1, metavar="N")
     ap.add_argument("-strain", type=float, default=15.0, help="strain units per point (15)")
     ap.add_argument("-dry-run", action="store_true", help="list the points and their cost only")

@@ -22,6 +22,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 fig, ax = plt.subplots(figsize=(5, 3.5))
 ax.plot(t, uy, label=f"suspensionFoam, D/h = {dOverH:g}")
 ax.axhline(u_ref, color="k", ls="--", label="ten Cate et al. 2002: max 0.0360 m/s")
+ax.axhspan((1 - tol) * u_ref, (1 + tol) * u_ref, color="k", alpha=0.1, label=f"tolerance {tol:.0%}")
+ax.set_ylim(0, 1.15 * u_ref)
 ax.set_xlabel("t [s]")
 ax.set_ylabel("settling velocity [m/s]")
 ax.legend(loc="lower right", fontsize=8)
