@@ -5,6 +5,10 @@ add_test(NAME case.shearCell.rheometry
 add_test(NAME case.shearCell.restart
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runRestart ${CMAKE_CURRENT_BINARY_DIR}/tinyRestart
                  ${CMAKE_CURRENT_BINARY_DIR}/tiny)
+# phi against a hand-computed configuration (lattice of equal spheres)
+add_test(NAME case.shearCell.handPhi
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runHandPhi ${CMAKE_CURRENT_BINARY_DIR}/handPhi)
+set_tests_properties(case.shearCell.handPhi PROPERTIES TIMEOUT 300)
 set_tests_properties(case.shearCell.rheometry PROPERTIES TIMEOUT 900
     FIXTURES_SETUP tinyShearCell)
 set_tests_properties(case.shearCell.restart PROPERTIES TIMEOUT 900
