@@ -345,6 +345,15 @@ void Foam::particleSuspension::buildSystem(const scalar nu)
             << "    " << err.what() << exit(FatalIOError);
     }
 
+    // Where the particles came from, for the messages
+    const string source
+    (
+        pDict.found("file")
+      ? "particle file '" + pDict.get<fileName>("file") + "' (entry 'file' in "
+        + pDict.name() + ")"
+      : "entry 'list' in " + pDict.name()
+    );
+
     // Particles, checked against the domain (periodic axes wrap)
     ids_.setSize(rows.size());
     forAll(rows, i)
@@ -358,8 +367,7 @@ void Foam::particleSuspension::buildSystem(const scalar nu)
             {
                 FatalIOErrorInFunction(pDict)
                     << "Particle " << i << " at " << x << " with radius " << R
-                    << " (entry '" << (pDict.found("list") ? "list" : "file")
-                    << "' in " << pDict.name() << ") is not inside the domain "
+                    << " (" << source.c_str() << ") is not inside the domain "
                     << bb << " along " << vector::componentNames[d]
                     << exit(FatalIOError);
             }
@@ -377,7 +385,7 @@ void Foam::particleSuspension::buildSystem(const scalar nu)
         catch (const std::exception& err)
         {
             FatalIOErrorInFunction(pDict)
-                << "Invalid particle " << i << " in " << pDict.name() << ": "
+                << "Invalid particle " << i << " in " << source.c_str() << ": "
                 << err.what() << exit(FatalIOError);
         }
         ids_[i] = i;
@@ -441,7 +449,7 @@ void Foam::particleSuspension::buildSystem(const scalar nu)
     catch (const std::exception& err)
     {
         FatalIOErrorInFunction(pDict)
-            << "Invalid particle set-up in " << pDict.name() << ": "
+            << "Invalid particle set-up in " << source.c_str() << ": "
             << err.what() << exit(FatalIOError);
     }
 
