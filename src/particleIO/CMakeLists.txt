@@ -35,6 +35,7 @@ endif()
 add_library(particleIO STATIC
     internal/Hdf5.cpp
     internal/StepSeries.cpp
+    StepSeriesWriter.cpp
     ParticleSeriesWriter.cpp
     ContactNetworkWriter.cpp
     TimeSeriesWriter.cpp

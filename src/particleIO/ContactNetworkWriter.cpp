@@ -3,7 +3,6 @@
 #include "particleIO/internal/StepSeries.hpp"
 
 #include <cmath>
-#include <set>
 
 namespace particleIO {
 
@@ -38,10 +37,9 @@ const std::vector<std::string>& ContactNetworkWriter::builtinFields() {
 
 ContactNetworkWriter::ContactNetworkWriter(const std::string& basePath, OpenMode mode,
                                            std::optional<double> truncateAfterTime)
-    : series_(std::make_unique<internal::StepSeries>(basePath, kFormat, "contacts", &writeGrid,
-                                                     truncateAfterTime ? OpenMode::Append : mode)) {
-    if (truncateAfterTime) series_->truncateAfter(*truncateAfterTime);
-}
+    : StepSeriesWriter(std::make_unique<internal::StepSeries>(basePath, kFormat, "contacts", &writeGrid,
+                                                              truncateAfterTime ? OpenMode::Append : mode),
+                       truncateAfterTime) {}
 
 ContactNetworkWriter::~ContactNetworkWriter() = default;
 ContactNetworkWriter::ContactNetworkWriter(ContactNetworkWriter&&) noexcept = default;
@@ -51,19 +49,7 @@ void ContactNetworkWriter::writeSnapshot(double time, const std::vector<Contact>
                                          const std::vector<NamedField>& extra) {
     const std::string& file = series_->h5Path();
     const std::size_t m = contacts.size();
-    std::set<std::string> seen;
-    for (const NamedField& f : extra) {
-        internal::checkFieldName(f.name, builtinFields(), file);
-        if (!seen.insert(f.name).second)
-            throw IOError("particleIO: extra field '" + f.name + "' for '" + file + "' is given twice");
-        int c = f.values.components();
-        if (c != 1 && c != 3 && c != 9)
-            throw IOError("particleIO: extra field '" + f.name + "' for '" + file + "' has " + std::to_string(c) +
-                          " components (1, 3 or 9 allowed)");
-        if (f.values.rows() != m || (m > 0 && f.values.data() == nullptr))
-            throw IOError("particleIO: field '" + f.name + "' for '" + file + "' has " +
-                          std::to_string(f.values.rows()) + " rows but there are " + std::to_string(m) + " contacts");
-    }
+    internal::checkExtraFields(extra, builtinFields(), m, "there are " + std::to_string(m) + " contacts", file);
 
     std::vector<double> points(6 * m), fn(m), ft(m), fl(m);
     std::vector<std::int64_t> conn(2 * m), idA(m), idB(m);
@@ -101,17 +87,5 @@ void ContactNetworkWriter::writeSnapshot(double time, const std::vector<Contact>
         ds.push_back({f.name, DatasetInfo{DType::Float64, m, f.values.components()}, f.values.data()});
     series_->writeStep(time, ds);
 }
-
-std::size_t ContactNetworkWriter::truncateAfter(double t0) { return series_->truncateAfter(t0); }
-std::size_t ContactNetworkWriter::size() const { return series_->steps().size(); }
-
-std::vector<double> ContactNetworkWriter::times() const {
-    std::vector<double> t;
-    for (const auto& s : series_->steps()) t.push_back(s.time);
-    return t;
-}
-
-const std::string& ContactNetworkWriter::h5Path() const { return series_->h5Path(); }
-const std::string& ContactNetworkWriter::xdmfPath() const { return series_->xdmfPath(); }
 
 } // namespace particleIO

@@ -12,6 +12,7 @@
 #pragma once
 
 #include "particleIO/Common.hpp"
+#include "particleIO/StepSeriesWriter.hpp"
 
 #include <memory>
 #include <optional>
@@ -19,10 +20,6 @@
 #include <vector>
 
 namespace particleIO {
-
-namespace internal {
-class StepSeries;
-}
 
 enum ContactState : int { Stuck = 0, Sliding = 1 };
 
@@ -42,7 +39,7 @@ struct Contact {
 // (period[d] <= 0: not periodic in d).
 Vec3 minimumImage(const Vec3& a, const Vec3& b, const Vec3& period);
 
-class ContactNetworkWriter {
+class ContactNetworkWriter : public StepSeriesWriter {
 public:
     // basePath "dir/name": writes dir/name.h5 and dir/name.xdmf. truncateAfterTime as for
     // ParticleSeriesWriter (Append, then truncateAfter).
@@ -55,16 +52,9 @@ public:
     // Appends one step. extra: per-contact fields with contacts.size() rows (1/3/9 components).
     void writeSnapshot(double time, const std::vector<Contact>& contacts, const std::vector<NamedField>& extra = {});
 
-    std::size_t truncateAfter(double t0);
-    std::size_t size() const;
-    std::vector<double> times() const;
-    const std::string& h5Path() const;
-    const std::string& xdmfPath() const;
+    // truncateAfter, size, times, h5Path, xdmfPath: see StepSeriesWriter
 
     static const std::vector<std::string>& builtinFields();
-
-private:
-    std::unique_ptr<internal::StepSeries> series_;
 };
 
 } // namespace particleIO

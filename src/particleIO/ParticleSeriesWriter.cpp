@@ -2,7 +2,6 @@
 #include "particleIO/ParticleSeriesWriter.hpp"
 #include "particleIO/internal/StepSeries.hpp"
 
-#include <set>
 
 namespace particleIO {
 
@@ -40,10 +39,9 @@ const std::vector<std::string>& ParticleSeriesWriter::builtinFields() {
 
 ParticleSeriesWriter::ParticleSeriesWriter(const std::string& basePath, OpenMode mode,
                                            std::optional<double> truncateAfterTime)
-    : series_(std::make_unique<internal::StepSeries>(basePath, kFormat, "particles", &writeGrid,
-                                                     truncateAfterTime ? OpenMode::Append : mode)) {
-    if (truncateAfterTime) series_->truncateAfter(*truncateAfterTime);
-}
+    : StepSeriesWriter(std::make_unique<internal::StepSeries>(basePath, kFormat, "particles", &writeGrid,
+                                                              truncateAfterTime ? OpenMode::Append : mode),
+                       truncateAfterTime) {}
 
 ParticleSeriesWriter::~ParticleSeriesWriter() = default;
 ParticleSeriesWriter::ParticleSeriesWriter(ParticleSeriesWriter&&) noexcept = default;
@@ -61,17 +59,8 @@ void ParticleSeriesWriter::writeSnapshot(double time, const Snapshot& s) {
     checkRows(s.angularVelocity, "angularVelocity", n, 3, file);
     checkRows(s.hydrodynamicForce, "hydrodynamicForce", n, 3, file);
     checkRows(s.contactForce, "contactForce", n, 3, file);
-    std::set<std::string> seen;
-    for (const NamedField& f : s.extra) {
-        internal::checkFieldName(f.name, builtinFields(), file);
-        if (!seen.insert(f.name).second)
-            throw IOError("particleIO: extra field '" + f.name + "' for '" + file + "' is given twice");
-        int c = f.values.components();
-        if (c != 1 && c != 3 && c != 9)
-            throw IOError("particleIO: extra field '" + f.name + "' for '" + file + "' has " + std::to_string(c) +
-                          " components (1, 3 or 9 allowed)");
-        checkRows(f.values, f.name, n, 0, file);
-    }
+    internal::checkExtraFields(s.extra, builtinFields(), n,
+                               "the snapshot has n = " + std::to_string(n) + " particles", file);
 
     std::vector<std::int64_t> ids(n), conn(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -95,18 +84,5 @@ void ParticleSeriesWriter::writeSnapshot(double time, const Snapshot& s) {
     for (const NamedField& f : s.extra) ds.push_back(dbl(f.name, f.values));
     series_->writeStep(time, ds);
 }
-
-std::size_t ParticleSeriesWriter::truncateAfter(double t0) { return series_->truncateAfter(t0); }
-
-std::size_t ParticleSeriesWriter::size() const { return series_->steps().size(); }
-
-std::vector<double> ParticleSeriesWriter::times() const {
-    std::vector<double> t;
-    for (const auto& s : series_->steps()) t.push_back(s.time);
-    return t;
-}
-
-const std::string& ParticleSeriesWriter::h5Path() const { return series_->h5Path(); }
-const std::string& ParticleSeriesWriter::xdmfPath() const { return series_->xdmfPath(); }
 
 } // namespace particleIO

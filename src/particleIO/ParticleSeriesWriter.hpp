@@ -15,6 +15,7 @@
 #pragma once
 
 #include "particleIO/Common.hpp"
+#include "particleIO/StepSeriesWriter.hpp"
 
 #include <memory>
 #include <optional>
@@ -22,10 +23,6 @@
 #include <vector>
 
 namespace particleIO {
-
-namespace internal {
-class StepSeries;
-}
 
 // One snapshot of n particles. All arrays are views (see DoubleArray) and must have n rows;
 // radius is scalar, the others are vectors (3 components). Units are the caller's (SI in
@@ -42,7 +39,7 @@ struct Snapshot {
     std::vector<NamedField> extra;  // more per-particle fields (n rows, 1/3/9 components)
 };
 
-class ParticleSeriesWriter {
+class ParticleSeriesWriter : public StepSeriesWriter {
 public:
     // basePath "dir/name": writes dir/name.h5 and dir/name.xdmf (dir is created if missing).
     // With truncateAfterTime (restart from t0), Append mode then truncateAfter(t0).
@@ -56,19 +53,10 @@ public:
     // array size first (IOError naming the field, its size and n) and writes nothing on error.
     void writeSnapshot(double time, const Snapshot& snapshot);
 
-    // Restart: removes every snapshot with time > t0, keeps the others. Returns how many went.
-    std::size_t truncateAfter(double t0);
-
-    std::size_t size() const;           // snapshots in the series
-    std::vector<double> times() const;  // their times, ascending
-    const std::string& h5Path() const;
-    const std::string& xdmfPath() const;
+    // truncateAfter (restart), size, times, h5Path, xdmfPath: see StepSeriesWriter
 
     // Dataset names of the built-in fields, in the order listed above.
     static const std::vector<std::string>& builtinFields();
-
-private:
-    std::unique_ptr<internal::StepSeries> series_;
 };
 
 } // namespace particleIO

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <system_error>
 
@@ -415,6 +416,23 @@ void checkFieldName(const std::string& name, const std::vector<std::string>& res
                       "' is invalid (letters, digits and '_' only, starting with a letter)");
     if (std::find(reserved.begin(), reserved.end(), name) != reserved.end())
         throw IOError("particleIO: extra field name '" + name + "' for '" + file + "' clashes with a built-in field");
+}
+
+void checkExtraFields(const std::vector<NamedField>& extra, const std::vector<std::string>& reserved,
+                      std::size_t rows, const std::string& rowsAre, const std::string& file) {
+    std::set<std::string> seen;
+    for (const NamedField& f : extra) {
+        checkFieldName(f.name, reserved, file);
+        if (!seen.insert(f.name).second)
+            throw IOError("particleIO: extra field '" + f.name + "' for '" + file + "' is given twice");
+        const int c = f.values.components();
+        if (c != 1 && c != 3 && c != 9)
+            throw IOError("particleIO: extra field '" + f.name + "' for '" + file + "' has " + std::to_string(c) +
+                          " components (1, 3 or 9 allowed)");
+        if (f.values.rows() != rows || (rows > 0 && f.values.data() == nullptr))
+            throw IOError("particleIO: field '" + f.name + "' for '" + file + "' has " +
+                          std::to_string(f.values.rows()) + " rows but " + rowsAre);
+    }
 }
 
 } // namespace particleIO::internal

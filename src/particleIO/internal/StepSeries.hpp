@@ -102,4 +102,9 @@ void writeElementGrid(std::ostream& os, const StepInfo& step, const std::string&
 // Validates an extra field name (see NamedField); throws IOError naming `file` otherwise.
 void checkFieldName(const std::string& name, const std::vector<std::string>& reserved, const std::string& file);
 
+// Validates the extra fields of a step: names (checkFieldName), no name twice, 1, 3 or 9
+// components, `rows` rows each; `rowsAre` ends the row-count message ("there are 5 contacts").
+void checkExtraFields(const std::vector<NamedField>& extra, const std::vector<std::string>& reserved,
+                      std::size_t rows, const std::string& rowsAre, const std::string& file);
+
 } // namespace particleIO::internal
