@@ -37,6 +37,7 @@ Usage
 #include "IFstream.H"
 #include "dictionary.H"
 #include "wordRes.H"
+#include "checkKeywords.H"
 
 #include <chrono>
 #include <cstdio>
@@ -171,17 +172,7 @@ int main(int argc, char *argv[])
         "reservoirHeight", "seed", "P", "gammaDot",
         "clearance", "maxIterations"
     });
-    for (const entry& e : dict)
-    {
-        if (!allowed.found(e.keyword()))
-        {
-            FatalIOErrorInFunction(dict)
-                << "Unknown keyword '" << e.keyword() << "' in "
-                << dict.name() << nl
-                << "    Allowed keywords: " << allowed
-                << exit(FatalIOError);
-        }
-    }
+    checkKeywords(dict, allowed);
 
     auto positive = [&dict](const word& key)
     {

@@ -11,6 +11,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "particleSuspension.H"
+#include "checkKeywords.H"
 #include "IFstream.H"
 #include "wordRes.H"
 
@@ -24,23 +25,6 @@ Description
 
 namespace Foam
 {
-
-//- Stop on a keyword that is not in the allowed list
-static void checkKeywords(const dictionary& dict, const wordList& allowed)
-{
-    for (const entry& e : dict)
-    {
-        if (!allowed.found(e.keyword()))
-        {
-            FatalIOErrorInFunction(dict)
-                << "Unknown keyword '" << e.keyword() << "' in "
-                << dict.name() << nl
-                << "    Allowed keywords: " << allowed
-                << exit(FatalIOError);
-        }
-    }
-}
-
 
 //- A positive scalar entry
 static scalar readPositive(const dictionary& dict, const word& key)
