@@ -245,28 +245,21 @@ void Foam::particleSuspension::buildSystem(const scalar nu)
         auto& c = law.lubrication.coeffs;
         const dictionary& d = lawDict.subDict("lubrication");
         if (!c.count("etaF")) c["etaF"] = etaFluid_;
-        if (c.count("cutoffCells"))
+        // a coefficient given relative to a length scale, as the absolute one
+        auto absolute = [&](const std::string& rel, const std::string& abs, const scalar scale)
         {
-            if (c.count("cutoff"))
+            if (!c.count(rel)) return;
+            if (c.count(abs))
             {
                 FatalIOErrorInFunction(d)
-                    << "Give 'cutoff' [m] or 'cutoffCells', not both, in "
-                    << d.name() << exit(FatalIOError);
+                    << "Give '" << abs.c_str() << "' [m] or '" << rel.c_str()
+                    << "', not both, in " << d.name() << exit(FatalIOError);
             }
-            c["cutoff"] = c["cutoffCells"]*h;
-            c.erase("cutoffCells");
-        }
-        if (c.count("zetaMinRadius"))
-        {
-            if (c.count("zetaMin"))
-            {
-                FatalIOErrorInFunction(d)
-                    << "Give 'zetaMin' [m] or 'zetaMinRadius', not both, in "
-                    << d.name() << exit(FatalIOError);
-            }
-            c["zetaMin"] = c["zetaMinRadius"]*meanRadius;
-            c.erase("zetaMinRadius");
-        }
+            c[abs] = c[rel]*scale;
+            c.erase(rel);
+        };
+        absolute("cutoffCells", "cutoff", h);
+        absolute("zetaMinRadius", "zetaMin", meanRadius);
     }
     if (law.damping.name == "biegertAdaptive")
     {
