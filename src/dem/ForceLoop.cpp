@@ -23,6 +23,36 @@ inline void addGroup(Diagnostics& diag, int g, double sign, const Vec3& Fn, cons
     G.lubrication += sign * Fl;
 }
 
+// Diagnostics of one particle pair (both pair loops): plate-group forces by kind, the stress
+// sum r (x) f (r = x_i - x_j, f the force on i) and the contact record.
+template <bool Stress, bool Record, bool Groups>
+inline void accountPair(Diagnostics& diag, long i, long j, int gi, int gj, const Vec3& d, double invr,
+                        const Vec3& n, double fn, const Vec3& Fn, const Vec3& ft, double flub, double gap,
+                        ContactStatus status) {
+    const Vec3 Fl = flub * n;
+    if (Groups) {
+        if (gi >= 0) addGroup(diag, gi, 1.0, Fn, ft, Fl);
+        if (gj >= 0) addGroup(diag, gj, -1.0, Fn, ft, Fl);
+    }
+    if (Stress) {
+        diag.stress_.normal.noalias() += (fn * invr) * (d * d.transpose());
+        diag.stress_.tangential.noalias() += d * ft.transpose();
+        diag.stress_.lubrication.noalias() += (flub * invr) * (d * d.transpose());
+    }
+    if (Record) {
+        ContactRecord c;
+        c.i = i;
+        c.j = j;
+        c.branch = d;
+        c.fn = Fn;
+        c.ft = ft;
+        c.flub = Fl;
+        c.gap = gap;
+        c.status = status;
+        diag.contacts_.push_back(c);
+    }
+}
+
 // The particle-particle loop, specialised at compile time on what it has to record:
 // Stress (stress sums), Record (contact list), Groups (per-group force sums). Every
 // floating-point expression is the same as in the generic formulation, so the results do
@@ -104,30 +134,9 @@ void pairLoop(ParticleStore& P, const std::vector<double>& invContactMass, Neigh
             } else {
                 nLub += 1;
             }
-            if (Groups) {
-                const Vec3 Fl = out.flub * in.n;
-                const int gj = P.group[j];
-                if (gi >= 0) addGroup(diag, gi, 1.0, Fn, out.ft, Fl);
-                if (gj >= 0) addGroup(diag, gj, -1.0, Fn, out.ft, Fl);
-            }
-            if (Stress) {
-                // sum r (x) f with r = x_i - x_j, f = force on i
-                diag.stress_.normal.noalias() += (out.fn * invr) * (d * d.transpose());
-                diag.stress_.tangential.noalias() += d * out.ft.transpose();
-                diag.stress_.lubrication.noalias() += (out.flub * invr) * (d * d.transpose());
-            }
-            if (Record) {
-                ContactRecord c;
-                c.i = i;
-                c.j = static_cast<long>(j);
-                c.branch = d;
-                c.fn = Fn;
-                c.ft = out.ft;
-                c.flub = out.flub * in.n;
-                c.gap = in.gap;
-                c.status = out.status;
-                diag.contacts_.push_back(c);
-            }
+            if (Groups || Stress || Record)
+                accountPair<Stress, Record, Groups>(diag, i, static_cast<long>(j), gi, P.group[j], d, invr, in.n,
+                                                    out.fn, Fn, out.ft, out.flub, in.gap, out.status);
         }
         FC[i] += fi;
         TC[i] += ti;
@@ -334,30 +343,9 @@ void pairLoopHertzHistory(ParticleStore& P, const std::vector<double>& invContac
             if (st.sliding) cSlide += 1; else cRoll += 1;
             if (Groups || Stress || Record) {
                 const Vec3 d(d0, d1, d2), nv(n0, n1, n2), ft(ft0, ft1, ft2);
-                const Vec3 Fn = fn * nv;
-                const Vec3 Fl = 0.0 * nv;
-                if (Groups) {
-                    const int gj = P.group[j];
-                    if (gi >= 0) addGroup(diag, gi, 1.0, Fn, ft, Fl);
-                    if (gj >= 0) addGroup(diag, gj, -1.0, Fn, ft, Fl);
-                }
-                if (Stress) {
-                    diag.stress_.normal.noalias() += (fn * invr) * (d * d.transpose());
-                    diag.stress_.tangential.noalias() += d * ft.transpose();
-                    diag.stress_.lubrication.noalias() += (0.0 * invr) * (d * d.transpose());
-                }
-                if (Record) {
-                    ContactRecord c;
-                    c.i = i;
-                    c.j = static_cast<long>(j);
-                    c.branch = d;
-                    c.fn = Fn;
-                    c.ft = ft;
-                    c.flub = Fl;
-                    c.gap = gap;
-                    c.status = st.sliding ? ContactStatus::Sliding : ContactStatus::Rolling;
-                    diag.contacts_.push_back(c);
-                }
+                accountPair<Stress, Record, Groups>(diag, i, static_cast<long>(j), gi, P.group[j], d, invr, nv, fn,
+                                                    fn * nv, ft, 0.0, gap,
+                                                    st.sliding ? ContactStatus::Sliding : ContactStatus::Rolling);
             }
         }
         double* const fc = FC + 3 * i;
