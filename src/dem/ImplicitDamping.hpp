@@ -36,6 +36,14 @@ struct LubricatedPair {
 
 class ImplicitDamping {
 public:
+    ImplicitDamping() = default;
+    // A copy (a trial advance of a copied System, as the coupling iterations of the fluid
+    // side do) takes the pairs and the matrix but not the solver, which Eigen does not copy
+    // and which refers to the matrix it was given: every advance() assembles and factorises
+    // anew in its first call (reuseMatrix false), so the copy's solver is set before its use.
+    ImplicitDamping(const ImplicitDamping& o);
+    ImplicitDamping& operator=(const ImplicitDamping& o);
+
     // The lubricated pairs at the current positions (neighbour list + walls).
     void collectPairs(const ParticleStore& P, const NeighbourList& nl, const std::vector<Wall>& walls,
                       const ReynoldsLubrication& lub);

@@ -17,7 +17,9 @@ Description
       2. PIMPLE: momentum predictor, immersed-boundary forcing, pressure
          corrector(s) with the forcing flux in the pressure equation
       3. immersed boundary -> DEM: hydrodynamic force and torque per particle
-      4. DEM sub-steps with the hydrodynamic loads held
+      4. DEM sub-steps with the hydrodynamic loads held; in a semi-implicit
+         step, 2-4 are repeated (coupling iterations) until the particles'
+         mean motion over the step is the target the fluid was forced with
       5. function objects, restart state
 
     Without constant/suspensionProperties the solver is plain PIMPLE
@@ -92,45 +94,74 @@ int main(int argc, char *argv[])
         stageClock.timeIncrement();
 
         // 1. DEM state -> immersed boundary (geometry at the old time)
+        autoPtr<volScalarField> pStart;
         if (suspension)
         {
-            suspension->updateShearCell(U);
+            suspension->beginStep(U);
             ib->update(suspension->ibParticles());
             ib->imposeTargetVelocity(U);
+            if (suspension->semiImplicitStep())
+            {
+                pStart.reset(new volScalarField("pStart", p));
+            }
         }
 
         tGeometry += stageClock.timeIncrement();
 
-        // 2. Pressure-velocity PIMPLE corrector loop, with forcing
-        while (pimple.loop())
+        for (label pass = 1; ; ++pass)
         {
-            #include "UEqn.H"
-
-            while (pimple.correct())
+            // 2. Pressure-velocity PIMPLE corrector loop, with forcing
+            while (pimple.loop())
             {
-                #include "pEqn.H"
+                #include "UEqn.H"
+
+                while (pimple.correct())
+                {
+                    #include "pEqn.H"
+                }
+
+                if (pimple.turbCorr())
+                {
+                    laminarTransport.correct();
+                    turbulence->correct();
+                }
             }
 
-            if (pimple.turbCorr())
+            tFluid += stageClock.timeIncrement();
+
+            // 3. + 4. hydrodynamic loads -> DEM sub-steps over this step
+            if (!suspension)
             {
-                laminarTransport.correct();
-                turbulence->correct();
+                break;
             }
-        }
-
-        tFluid += stageClock.timeIncrement();
-
-        // 3. + 4. hydrodynamic loads -> DEM sub-steps over this fluid step
-        if (suspension)
-        {
-            suspension->advance
+            if
             (
-                ib->hydrodynamicLoads(U, suspension->rhoFluid()),
-                U
-            );
-        }
+                suspension->advance
+                (
+                    ib->hydrodynamicLoads(U, suspension->rhoFluid()), U, pass
+                )
+            )
+            {
+                ib->acceptLoads();
+                tParticles += stageClock.timeIncrement();
+                break;
+            }
 
-        tParticles += stageClock.timeIncrement();
+            // 2b. Semi-implicit coupling iteration: the particles' mean
+            // motion over the step differs from the target the fluid was
+            // forced with; the fluid pass is repeated with the new target
+            // from the start-of-step U, phi and p (semiImplicitCoupling),
+            // so that every pass is the same function of its target (the
+            // secant of the loads between passes is then the fluid's
+            // response, not partly the pressure the last pass left)
+            U.primitiveFieldRef() = U.oldTime().primitiveField();
+            U.correctBoundaryConditions();
+            phi = phi.oldTime();
+            p = pStart();
+            ib->setTargetVelocity(suspension->ibParticles());
+            ib->imposeTargetVelocity(U);
+            tParticles += stageClock.timeIncrement();
+        }
 
         // 5. fields, restart state, function objects
         runTime.write();

@@ -72,6 +72,8 @@ Foam::immersedBoundary::immersedBoundary
     nu_(nu),
     penaltyNumber_(dict.getOrDefault<scalar>("interfacePenalty", 20)),
     coupling_(readCoupling(dict)),
+    couplingIterations_(dict.getOrDefault<label>("couplingIterations", 1)),
+    couplingTolerance_(dict.getOrDefault<scalar>("couplingTolerance", 0.01)),
     alphaForcing_(mesh.nCells(), 0),
     forcing_
     (
@@ -92,12 +94,32 @@ Foam::immersedBoundary::immersedBoundary
 {
     for (const entry& e : dict)
     {
-        if (e.keyword() != "interfacePenalty" && e.keyword() != "coupling")
+        const word& key = e.keyword();
+        if
+        (
+            key != "interfacePenalty" && key != "coupling"
+         && key != "couplingIterations" && key != "couplingTolerance"
+        )
         {
             FatalIOErrorInFunction(dict)
-                << "Unknown keyword '" << e.keyword() << "' in " << dict.name()
-                << "; allowed: (interfacePenalty coupling)" << exit(FatalIOError);
+                << "Unknown keyword '" << key << "' in " << dict.name()
+                << "; allowed: (interfacePenalty coupling couplingIterations"
+                << " couplingTolerance)" << exit(FatalIOError);
         }
+    }
+    if (couplingIterations_ < 1 || couplingIterations_ > 100)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'couplingIterations' in " << dict.name() << " = "
+            << couplingIterations_ << " must be in [1, 100]"
+            << exit(FatalIOError);
+    }
+    if (!(couplingTolerance_ > 0 && couplingTolerance_ < 1))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'couplingTolerance' in " << dict.name() << " = "
+            << couplingTolerance_ << " must be in (0, 1)"
+            << exit(FatalIOError);
     }
     if (!(penaltyNumber_ > 0 && penaltyNumber_ < 1e6))
     {
@@ -263,8 +285,7 @@ void Foam::immersedBoundary::update(const UList<ibParticle>& particles)
         }
     }
 
-    // Sum the fractions; target velocity is the fraction-weighted mean
-    const vectorField& C = mesh_.C();
+    // Sum the fractions
     forAll(particles_, p)
     {
         for (const cover& cv : covers_[p])
@@ -274,15 +295,13 @@ void Foam::immersedBoundary::update(const UList<ibParticle>& particles)
                 solidCells_.append(cv.cell);
             }
             alphaSum_[cv.cell] += cv.alpha;
-            Utarget_[cv.cell] +=
-                cv.alpha*particles_[p].rigidVelocity(C[cv.cell], cv.imageCentre);
         }
     }
     for (const label celli : solidCells_)
     {
-        Utarget_[celli] /= alphaSum_[celli];
         alphaS_[celli] = min(alphaSum_[celli], scalar(1));
     }
+    setTargetField();
 
     // Forcing weight for the start-of-step blend, from the diagonal of the
     // momentum matrix estimated as 1/dt + 6 nu/h^2 (Euler, uniform cells);
@@ -294,6 +313,50 @@ void Foam::immersedBoundary::update(const UList<ibParticle>& particles)
         alphaForcing_[celli] = r/(1 + r);
     }
     alphaS_.correctBoundaryConditions();
+}
+
+
+void Foam::immersedBoundary::setTargetField()
+{
+    // Target velocity: the fraction-weighted mean over the covering particles
+    const vectorField& C = mesh_.C();
+    for (const label celli : solidCells_)
+    {
+        Utarget_[celli] = Zero;
+    }
+    forAll(particles_, p)
+    {
+        for (const cover& cv : covers_[p])
+        {
+            Utarget_[cv.cell] +=
+                cv.alpha*particles_[p].rigidVelocity(C[cv.cell], cv.imageCentre);
+        }
+    }
+    for (const label celli : solidCells_)
+    {
+        Utarget_[celli] /= alphaSum_[celli];
+    }
+}
+
+
+void Foam::immersedBoundary::setTargetVelocity
+(
+    const UList<ibParticle>& particles
+)
+{
+    if (particles.size() != particles_.size())
+    {
+        FatalErrorInFunction
+            << "Target velocities for " << particles.size()
+            << " particles; the step's geometry has " << particles_.size()
+            << abort(FatalError);
+    }
+    forAll(particles_, p)
+    {
+        particles_[p].U = particles[p].U;
+        particles_[p].omega = particles[p].omega;
+    }
+    setTargetField();
 }
 
 
@@ -474,9 +537,53 @@ void Foam::immersedBoundary::couplingCoefficients(const fvVectorMatrix& UEqn)
         {
             coverOf[cv.cell] = -1;
         }
+        // The frozen layer holds the fluid next to it, so it overestimates
+        // the resistance where the step's viscous reach sqrt(nu dt) spans
+        // several cells (K dt ~ 50 m_p at nu dt/h^2 ~ 20); the isolated
+        // sphere's one-step resistance bounds it there. Both are only the
+        // starting slope of the coupling iterations, which take the secant
+        // of the loads between passes (semiImplicitCoupling).
         const vector ev(eigenValues(symm(Kr)));
-        couplingCoeffs_[p] = vector(max(Kt, scalar(0)), max(cmptMax(ev), scalar(0)), 0);
+        const vector Ksphere(sphereResistance(particles_[p].radius));
+        couplingCoeffs_[p] = vector
+        (
+            min(max(Kt, scalar(0)), Ksphere.x()),
+            min(max(cmptMax(ev), scalar(0)), Ksphere.y()),
+            0
+        );
     }
+}
+
+
+Foam::vector Foam::immersedBoundary::sphereResistance(const scalar R) const
+{
+    // One implicit step of the unsteady Stokes equations, (c/dt) u - nu
+    // lap u + grad p = 0 with u = U (+ w x r) on the sphere, is the
+    // oscillating-sphere problem at lambda^2 = c/(nu dt), c the ddt
+    // scheme's coefficient of u^{n+1} (Euler 1, backward 3/2):
+    //   K_t = 6 pi mu R (1 + lambda R + lambda^2 R^2/9)
+    //   K_r = 8 pi mu R^3 (1 + lambda R + lambda^2 R^2/3)/(1 + lambda R)
+    // (Landau & Lifshitz, Fluid Mechanics, sec. 24, problems 5 and 2; the
+    // lambda^2 term of K_t is the added mass m_f/(2 dt)); per unit density
+    // here. Periodic images and neighbours raise the true value: the
+    // coupling iterations correct it.
+    // (other schemes: c = 1; only a starting slope, see above)
+    const ITstream& ddt = mesh_.ddtScheme("ddt(U)");
+    const bool backward =
+        ddt.size() && ddt[0].isWord() && ddt[0].wordToken() == "backward";
+    scalar c = 1;
+    if (backward && mesh_.time().timeIndex() > 1)
+    {
+        c = 1.5;
+    }
+    const scalar lambdaR = R*Foam::sqrt(c/(nu_*mesh_.time().deltaTValue()));
+    const scalar Kt =
+        6*constant::mathematical::pi*nu_*R
+       *(1 + lambdaR + sqr(lambdaR)/9);
+    const scalar Kr =
+        8*constant::mathematical::pi*nu_*pow3(R)
+       *(1 + lambdaR + sqr(lambdaR)/3)/(1 + lambdaR);
+    return vector(Kt, Kr, 0);
 }
 
 

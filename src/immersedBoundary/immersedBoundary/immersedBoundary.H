@@ -88,12 +88,14 @@ public:
         vector force = Zero;
         vector torque = Zero;
 
-        //- Semi-implicit coupling coefficients [kg/s], [kg m^2/s]: the
-        //  load's decrease per unit increase of the particle's velocity
-        //  (angular velocity) over the step, the surrounding fluid held:
-        //      F(U) = force - dragCoeff (U - U^n),
-        //      T(w) = torque - spinDragCoeff (w - w^n)
-        //  (see couplingCoefficients)
+        //- Estimated one-step resistance [kg/s], [kg m^2/s]: the load's
+        //  decrease per unit increase of the particle's target velocity
+        //  (angular velocity) over the step,
+        //      F(U) = force - dragCoeff (U - U_t),
+        //      T(w) = torque - spinDragCoeff (w - w_t)
+        //  (U_t, w_t the target the fluid was forced with; see
+        //  couplingCoefficients): the starting slope of the semi-implicit
+        //  coupling iterations (semiImplicitCoupling)
         scalar dragCoeff = 0;
         scalar spinDragCoeff = 0;
     };
@@ -186,6 +188,13 @@ private:
         //  response time, particleSuspension::advance)
         word coupling_;
 
+        //- Semi-implicit coupling: largest number of fluid passes per step
+        //  (coupling iterations) and the tolerance on the momentum the
+        //  fluid and the particle disagree on, relative to the largest
+        //  particle momentum (semiImplicitCoupling)
+        label couplingIterations_;
+        scalar couplingTolerance_;
+
         //- The 'coupling' entry of the options
         static word readCoupling(const dictionary& dict);
 
@@ -210,6 +219,12 @@ private:
         List<vector> innerAngularMomentum0_;
         bool innerMomentum0Valid_;
 
+        //- Inner momenta of the last hydrodynamicLoads() call, made the
+        //  history by acceptLoads() (a rejected coupling pass leaves the
+        //  history as it was)
+        List<vector> innerMomentumNew_;
+        List<vector> innerAngularMomentumNew_;
+
 
     // Private member functions
 
@@ -230,6 +245,13 @@ private:
         //- Semi-implicit coupling coefficients of each particle (per unit
         //  density, this rank's cells) for the momentum matrix UEqn
         void couplingCoefficients(const fvVectorMatrix& UEqn);
+
+        //- One-step resistance of an isolated sphere of radius R per unit
+        //  density, (K_t, K_r, 0)/rho_f, for the time scheme of ddt(U)
+        vector sphereResistance(const scalar R) const;
+
+        //- Rigid-body target velocity of the covered cells from particles_
+        void setTargetField();
 
         //- Fluid momentum and its moment inside each particle (per unit
         //  density), summed over all ranks: sum alpha u V, sum alpha r x u V
@@ -261,6 +283,11 @@ public:
         //- Particles and their geometry for this step
         void update(const UList<ibParticle>& particles);
 
+        //- New target velocities (U, omega) of the same particles at the
+        //  same positions (a semi-implicit coupling pass): the geometry of
+        //  update() is kept
+        void setTargetVelocity(const UList<ibParticle>& particles);
+
         //- Blend the velocity of the covered cells towards the target,
         //  U += alpha_f (u_t - U), at the start of a step. The old-time
         //  field is kept, so ddt(U) still sees u^n; what changes is the
@@ -290,13 +317,18 @@ public:
             const volScalarField& rAU
         ) const;
 
-        //- Force and torque on each particle for the fluid state U
-        //  (call once per time step, after the last corrector)
+        //- Force and torque on each particle for the fluid state U, after
+        //  the last corrector of a fluid pass; the inner-momentum history
+        //  moves on only with acceptLoads()
         List<load> hydrodynamicLoads
         (
             const volVectorField& U,
             const scalar rhoFluid
         );
+
+        //- The loads of the last hydrodynamicLoads() call are the step's:
+        //  their inner momenta become the history of the next step
+        void acceptLoads();
 
         //- Particles of the current step
         const List<ibParticle>& particles() const
@@ -329,6 +361,18 @@ public:
         const word& coupling() const
         {
             return coupling_;
+        }
+
+        //- Largest number of fluid passes per step (semi-implicit)
+        label couplingIterations() const
+        {
+            return couplingIterations_;
+        }
+
+        //- Tolerance of the coupling iterations
+        scalar couplingTolerance() const
+        {
+            return couplingTolerance_;
         }
 
         //- Viscous number nu dt/h^2 of the current time step

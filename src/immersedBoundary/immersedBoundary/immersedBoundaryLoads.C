@@ -56,8 +56,8 @@ Foam::immersedBoundary::hydrodynamicLoads
     const bool haveHistory = innerMomentum0Valid_ && innerMomentum0_.size() == n;
 
     List<load> loads(n);
-    innerMomentum0_.setSize(n);
-    innerAngularMomentum0_.setSize(n);
+    innerMomentumNew_.setSize(n);
+    innerAngularMomentumNew_.setSize(n);
     forAll(loads, p)
     {
         // Kempe & Froehlich 2012, eqs. 11-12
@@ -72,12 +72,19 @@ Foam::immersedBoundary::hydrodynamicLoads
         }
         loads[p].dragCoeff = rhoFluid*sums[m*p + 4].x();
         loads[p].spinDragCoeff = rhoFluid*sums[m*p + 4].y();
-        innerMomentum0_[p] = sums[m*p + 2];
-        innerAngularMomentum0_[p] = sums[m*p + 3];
+        innerMomentumNew_[p] = sums[m*p + 2];
+        innerAngularMomentumNew_[p] = sums[m*p + 3];
     }
-    innerMomentum0Valid_ = true;
 
     return loads;
+}
+
+
+void Foam::immersedBoundary::acceptLoads()
+{
+    innerMomentum0_ = innerMomentumNew_;
+    innerAngularMomentum0_ = innerAngularMomentumNew_;
+    innerMomentum0Valid_ = true;
 }
 
 

@@ -203,50 +203,100 @@ Foam::List<Foam::ibParticle> Foam::particleSuspension::ibParticles() const
         p.id = ids_[i];
         p.centre = ib_.periodic().wrap(point(P.x[i].x(), P.x[i].y(), P.x[i].z()));
         p.radius = P.radius[i];
-        p.U = vector(P.v[i].x(), P.v[i].y(), P.v[i].z());
-        p.omega = vector(P.w[i].x(), P.w[i].y(), P.w[i].z());
+        if (coupling_.active())
+        {
+            p.U = coupling_.targetVelocity()[i];
+            p.omega = coupling_.targetSpin()[i];
+        }
+        else
+        {
+            p.U = vector(P.v[i].x(), P.v[i].y(), P.v[i].z());
+            p.omega = vector(P.w[i].x(), P.w[i].y(), P.w[i].z());
+        }
     }
     return list;
 }
 
 
-void Foam::particleSuspension::advance
+void Foam::particleSuspension::beginStep(volVectorField& U)
+{
+    updateShearCell(U);
+
+    // Semi-implicit coupling: the loads' dependence on the particle's own
+    // velocity over the step is taken implicitly, with coupling
+    // iterations (semiImplicitCoupling, doc/immersedBoundary.md).
+    // 'automatic' uses it only where the explicit coupling is unstable (dt
+    // above about the rotational response time; half of it as the
+    // switch): below, the explicit coupling needs one fluid pass.
+    const scalar dt = mesh_.time().deltaTValue();
+    coupling_.begin
+    (
+        *dem_,
+        ib_.coupling() == "semiImplicit"
+     || (ib_.coupling() == "automatic" && dt > 0.5*rotationalResponseTime())
+    );
+}
+
+
+bool Foam::particleSuspension::advance
 (
     const UList<immersedBoundary::load>& loads,
-    const volVectorField& U
+    const volVectorField& U,
+    const label pass
 )
 {
-    // Semi-implicit coupling: the loads' dependence on the particle's own
-    // velocity over the step enters libdem as an implicit drag
-    // (immersedBoundary::load, doc/immersedBoundary.md). 'automatic' uses it
-    // only where the explicit coupling is unstable (dt above about the
-    // rotational response time; half of it as the switch): below, the
-    // explicit coupling conserves the momentum of fluid + particles and
-    // keeps the added mass of a collision right, which the drag, held over
-    // one step, does not.
     const scalar dt = mesh_.time().deltaTValue();
-    const bool semiImplicit =
-        ib_.coupling() == "semiImplicit"
-     || (ib_.coupling() == "automatic" && dt > 0.5*rotationalResponseTime());
-    forAll(loads, i)
+    if (pass == 1)
     {
-        const vector& F = loads[i].force;
-        const vector& T = loads[i].torque;
-        dem_->setExternalForce
-        (
-            i, dem::Vec3(F.x(), F.y(), F.z()), dem::Vec3(T.x(), T.y(), T.z())
-        );
-        // zero where explicit: a drag set in an earlier (semi-implicit)
-        // step would otherwise be held after adjustTimeStep lowers dt
-        dem_->setExternalDrag
-        (
-            i,
-            semiImplicit ? loads[i].dragCoeff : 0,
-            semiImplicit ? loads[i].spinDragCoeff : 0
-        );
+        updateWallVelocities(U);
     }
-    updateWallVelocities(U);
-    dem_->advance(dt);
+    if (coupling_.active())
+    {
+        // Each pass advances a copy; the accepted one becomes the state
+        auto trial = std::make_unique<dem::System>(*dem_);
+        coupling_.applyLoads(loads, *trial);
+        trial->advance(dt);
+        if
+        (
+           !coupling_.converged
+            (
+                loads, *trial, dt, ib_.couplingTolerance(),
+                pass >= ib_.couplingIterations()
+            )
+        )
+        {
+            return false;
+        }
+        if (coupling_.mismatch() > ib_.couplingTolerance())
+        {
+            WarningInFunction
+                << "Coupling iterations not converged in " << pass
+                << " fluid passes (couplingIterations in "
+                << dict_.name() << "): momentum mismatch "
+                << coupling_.mismatch() << " of the largest particle"
+                << " momentum, tolerance " << ib_.couplingTolerance() << endl;
+        }
+        // (assigned into the same object: function objects hold it)
+        *dem_ = std::move(*trial);
+    }
+    else
+    {
+        forAll(loads, i)
+        {
+            const vector& F = loads[i].force;
+            const vector& T = loads[i].torque;
+            dem_->setExternalForce
+            (
+                i,
+                dem::Vec3(F.x(), F.y(), F.z()),
+                dem::Vec3(T.x(), T.y(), T.z())
+            );
+            // zero: a drag set in an earlier (semi-implicit) step would
+            // otherwise be held after adjustTimeStep lowers dt
+            dem_->setExternalDrag(i, 0, 0);
+        }
+        dem_->advance(dt);
+    }
 
     // Largest overlap of the step's last sub-step, relative to the smaller
     // diameter of the pair (a resolution check of the contact time)
@@ -260,8 +310,16 @@ void Foam::particleSuspension::advance
     }
     maxOverlapOverD_ = max(maxOverlapOverD_, overlapOverD);
     Info<< "particleSuspension: largest overlap/d " << overlapOverD
-        << " (run: " << maxOverlapOverD_ << "), coupling "
-        << (semiImplicit ? "semi-implicit" : "explicit") << endl;
+        << " (run: " << maxOverlapOverD_ << "), coupling ";
+    if (coupling_.active())
+    {
+        Info<< "semi-implicit (" << pass << " fluid passes, mismatch "
+            << coupling_.mismatch() << ")" << endl;
+    }
+    else
+    {
+        Info<< "explicit" << endl;
+    }
 
     // Record the loads actually applied over the step (drag included)
     loads_ = loads;
@@ -287,6 +345,7 @@ void Foam::particleSuspension::advance
                 << endl;
         }
     }
+    return true;
 }
 
 

@@ -43,6 +43,7 @@ SourceFiles
 #include "volFields.H"
 #include "IOdictionary.H"
 #include "immersedBoundary.H"
+#include "semiImplicitCoupling.H"
 
 #include <memory>
 
@@ -95,6 +96,9 @@ class particleSuspension
 
         //- Largest contact overlap / d seen in this run (log only)
         scalar maxOverlapOverD_;
+
+        //- Coupling iterations of the semi-implicit coupling (this step)
+        semiImplicitCoupling coupling_;
 
 
         // Shear cell (optional 'shearCell' entry): two rigid groups (the
@@ -185,7 +189,8 @@ public:
             return *dem_;
         }
 
-        //- Particles for the immersed boundary (positions wrapped)
+        //- Particles for the immersed boundary (positions wrapped), with
+        //  the current pass's target velocities
         List<ibParticle> ibParticles() const;
 
         //- Shear cell: the plate groups (-1 without a shearCell entry)
@@ -209,8 +214,18 @@ public:
         scalar groupCentreY(const label g) const;
 
         //- Shear cell: set the plate and wall velocities from the current
-        //  gap (call at the start of each step)
+        //  gap (beginStep)
         void updateShearCell(volVectorField& U);
+
+        //- Start a fluid step: the shear cell's plates and walls, and the
+        //  coupling (explicit or semi-implicit) of this step
+        void beginStep(volVectorField& U);
+
+        //- Whether the current step couples semi-implicitly (beginStep)
+        bool semiImplicitStep() const
+        {
+            return coupling_.active();
+        }
 
         //- Hydrodynamic loads of the last step
         const List<immersedBoundary::load>& loads() const
@@ -224,12 +239,17 @@ public:
             return etaFluid_;
         }
 
-        //- Advance the DEM over the current fluid step with these
-        //  hydrodynamic loads held constant
-        void advance
+        //- Advance the DEM over the current fluid step with the loads of
+        //  fluid pass 'pass' (1, 2, ...). Returns true when the step is
+        //  done; false in a semi-implicit step whose particles' mean
+        //  motion differs from the target the fluid was forced with: the
+        //  fluid pass is then to be repeated with the new targets
+        //  (ibParticles), the DEM state is unchanged
+        bool advance
         (
             const UList<immersedBoundary::load>& loads,
-            const volVectorField& U
+            const volVectorField& U,
+            const label pass
         );
 
         //- Write the restart state (at write times)

@@ -38,8 +38,19 @@ add_test(NAME validation.zickHomsy.viscousNumber1000
 add_test(NAME validation.shearRotation.largeStep
          COMMAND ${run} ${work}/shearRotationLargeStep shearRotation -strain 1 -Re 0.01 -responseTimes 20)
 
+# A sphere decaying in fluid at rest (rho_p/rho_f = 1, d/h = 6) at deltaT =
+# 10 translational response times with coupling iterations: within 3 % of
+# u0 of the explicit small-step run at every large step, and the box's
+# momentum balance at the end. Not asserted (doc/immersedBoundary.md): the
+# decay is not monotone (the first step ends at ~0, the sphere is then
+# dragged back to the co-moving fluid's 0.01 u0)
+add_test(NAME validation.sphereDecay
+         COMMAND ${run} ${work}/sphereDecay sphereDecay -cells 24 -duration 40
+                 -require accuracy,momentum)
+
 set_tests_properties(validation.densityRatioOne validation.shearRotation
     validation.zickHomsy validation.tenCate validation.zickHomsy.viscousNumber100
     validation.zickHomsy.viscousNumber1000 validation.shearRotation.largeStep
+    validation.sphereDecay
     PROPERTIES TIMEOUT 600)
 set_tests_properties(validation.parallelPeriodic PROPERTIES TIMEOUT 600 PROCESSORS 2)

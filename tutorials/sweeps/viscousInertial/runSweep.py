@@ -68,36 +68,61 @@ def planned_phi(mu_f, k_phi):
     return phi_c * (1 - a_phi * math.sqrt(k_phi))
 
 
+def dict_value(case, key, default=None, path="system/shearCellDict"):
+    """A number of the case's shearCellDict (foamDictionary); default where it is absent."""
+    # PWD must be the case: OpenFOAM warns on stdout when PWD is not the cwd
+    r = subprocess.run(["foamDictionary", "-entry", key, "-value", path], cwd=case,
+                       capture_output=True, text=True,
+                       env=dict(os.environ, PWD=os.path.abspath(case)))
+    if r.returncode != 0 and default is not None:
+        return default
+    return float(r.stdout.split()[0])
+
+
+def cell_volumes(case):
+    """Lx Lz [d^2], the mobile and the plate-sphere volume inside the gap [d^3], the bottom
+    plate plane yB, the plate-sphere radius, the top-wall margin and cellsPerD of the case, as
+    shearCellSetup's volume arithmetic has them (applications/utilities/shearCellSetup/
+    reservoir.H: phi = V_mobile/(Lx Lz gap - V_plates); the mean mobile volume from the
+    spread, pi/6 d^3 (1 + 3 s^2); half of each plate's spheres lie inside the gap)."""
+    get = lambda key, default=None: dict_value(case, key, default)  # noqa: E731
+    n, Dp, side, s = get("nMobile"), get("plateSphereDiameter"), get("plateSpheresPerSide"), get("sizeSpread")
+    return {"area": get("Lx") * get("Lz"), "Ly": get("Ly"),
+            "mobile": n * math.pi / 6 * (1 + 3 * s * s), "plates": side * side * math.pi / 6 * Dp ** 3,
+            "yB": get("plateOffset", Dp / 2), "rp": Dp / 2, "margin": get("topWallMargin", 0.1),
+            "cells": get("cellsPerD"), "reservoir": get("reservoirHeight")}
+
+
 def room_to_dilate(case, phi_min):
     """Sets phiMin in the case's shearCellDict and raises Ly and reservoirHeight together
     (the packing stays the same) until the top plate can rise far enough for phi_min, by the
-    volume arithmetic of shearCellSetup (applications/utilities/shearCellSetup/reservoir.H;
-    the mean mobile volume from the spread, pi/6 d^3 (1 + 3 s^2)). Returns the Ly used."""
+    volume arithmetic of shearCellSetup (cell_volumes). Returns the Ly used."""
     path = "system/shearCellDict"
-
-    def get(key, default=None):
-        # PWD must be the case: OpenFOAM warns on stdout when PWD is not the cwd
-        r = subprocess.run(["foamDictionary", "-entry", key, "-value", path], cwd=case,
-                           capture_output=True, text=True,
-                           env=dict(os.environ, PWD=os.path.abspath(case)))
-        if r.returncode != 0 and default is not None:
-            return default
-        return float(r.stdout.split()[0])
-
-    Lx, Ly, Lz, n = get("Lx"), get("Ly"), get("Lz"), get("nMobile")
-    Dp, side, s = get("plateSphereDiameter"), get("plateSpheresPerSide"), get("sizeSpread")
-    yB, margin = get("plateOffset", Dp / 2), get("topWallMargin", 0.1)
-    cells = get("cellsPerD")
-    mobile = n * math.pi / 6 * (1 + 3 * s * s)
-    plates = side * side * math.pi / 6 * Dp ** 3
-    ly_needed = (mobile / phi_min + plates) / (Lx * Lz) + yB + Dp / 2 + margin
+    c = cell_volumes(case)
+    ly_needed = (c["mobile"] / phi_min + c["plates"]) / c["area"] + c["yB"] + c["rp"] + c["margin"]
     foam_set(case, "phiMin", f"{phi_min:.6g}", path)
-    if ly_needed > Ly:
-        extra = math.ceil((ly_needed - Ly) * cells - 1e-9) / cells
-        foam_set(case, "Ly", f"{Ly + extra:.8g}", path)
-        foam_set(case, "reservoirHeight", f"{get('reservoirHeight') + extra:.8g}", path)
-        return Ly + extra
-    return Ly
+    if ly_needed > c["Ly"]:
+        extra = math.ceil((ly_needed - c["Ly"]) * c["cells"] - 1e-9) / c["cells"]
+        foam_set(case, "Ly", f"{c['Ly'] + extra:.8g}", path)
+        foam_set(case, "reservoirHeight", f"{c['reservoir'] + extra:.8g}", path)
+        return c["Ly"] + extra
+    return c["Ly"]
+
+
+def start_packing(case, phi_start):
+    """Lowers reservoirHeight (the top plate starts higher, the top wall stays) so that the
+    packing starts at phi_start where the template's start is denser. Where the drained
+    dilation is slow (viscous points: the fluid must flow in through the porous plates), a
+    start at the template's phi 0.56 for a law's 0.48 left the cell dilating for the whole
+    run (benchmarks/viscousRegime, session 3). Returns the starting phi."""
+    c = cell_volumes(case)
+    gap_start = (c["mobile"] / phi_start + c["plates"]) / c["area"]
+    reservoir = c["Ly"] - c["rp"] - c["yB"] - gap_start
+    gap_template = c["Ly"] - c["reservoir"] - c["rp"] - c["yB"]
+    if reservoir < c["reservoir"]:
+        foam_set(case, "reservoirHeight", f"{max(reservoir, c['margin']):.8g}", "system/shearCellDict")
+        gap_template = c["Ly"] - max(reservoir, c["margin"]) - c["rp"] - c["yB"]
+    return c["mobile"] / (c["area"] * gap_template - c["plates"])
 
 
 def pressure_correctors(eta, dt):
@@ -142,7 +167,8 @@ def make_case(case, eta_ratio, st, mu_f, strain):
     foam_set(case, "gammaDot", gamma_dot, "system/shearCellDict")
     foam_set(case, "P", f"{pressure:.8g}", "system/shearCellDict")
     ly = room_to_dilate(case, phi_law - PHI_MARGIN)
-    print(f"    phiMin {phi_law - PHI_MARGIN:.3f}: Ly = {ly:g} d")
+    phi_start = start_packing(case, phi_law)
+    print(f"    phiMin {phi_law - PHI_MARGIN:.3f}: Ly = {ly:g} d; packing starts at phi {phi_start:.3f}")
     # the plates and packing first: suspensionProperties includes shearCellGroups
     with open(os.path.join(case, "log.shearCellSetup"), "w") as log:
         subprocess.run(["shearCellSetup"], cwd=case, check=True, stdout=log, stderr=subprocess.STDOUT)
