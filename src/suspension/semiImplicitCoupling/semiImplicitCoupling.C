@@ -42,7 +42,8 @@ Foam::scalar Foam::semiImplicitCoupling::secant
     const vector& dU,
     const scalar minChange,
     const scalar Kestimate,
-    const scalar Kprevious
+    const scalar Kprevious,
+    const scalar maxRatio
 )
 {
     const scalar dU2 = magSqr(dU);
@@ -54,7 +55,7 @@ Foam::scalar Foam::semiImplicitCoupling::secant
     // A secant far from the estimate is not the fluid's response to this
     // particle's change (neighbours changed more, or round-off): keep the
     // slope it would replace
-    if (!(K > 0.1*Kestimate && K < 10*Kestimate))
+    if (!(K > 0.1*Kestimate && K < maxRatio*Kestimate))
     {
         return Kprevious;
     }
@@ -86,6 +87,39 @@ void Foam::semiImplicitCoupling::begin
     targetW_ = w0_;
     Kt_.setSize(n, Zero);
     Kr_.setSize(n, Zero);
+
+    const std::vector<dem::RigidGroup>& groups = dem.groups();
+    const label ng = groups.size();
+    groupFree_.setSize(ng);
+    groupU0_.setSize(ng);
+    groupK_.setSize(ng, Zero);
+    for (label g = 0; g < ng; ++g)
+    {
+        for (direction a = 0; a < 3; ++a)
+        {
+            groupFree_[g][a] =
+                groups[g].axes[a] == dem::AxisMode::Free && !groups[g].rotates
+              ? 1 : 0;
+        }
+        groupU0_[g] = toVector(groups[g].velocity);
+    }
+    groupTarget_ = groupU0_;
+}
+
+
+Foam::vector Foam::semiImplicitCoupling::groupLoad
+(
+    const UList<immersedBoundary::load>& loads,
+    const dem::System& dem,
+    const label g
+) const
+{
+    vector F(Zero);
+    for (const std::size_t i : dem.groups()[g].members)
+    {
+        F += loads[i].force;
+    }
+    return cmptMultiply(F, groupFree_[g]);
 }
 
 
@@ -108,10 +142,43 @@ void Foam::semiImplicitCoupling::applyLoads
     }
     const scalar minChange = 1e-6*Uscale;
 
+    // Groups: the slope of the free axes, shared by the members
+    const std::vector<dem::RigidGroup>& groups = trial.groups();
+    forAll(groupK_, g)
+    {
+        const auto& members = groups[g].members;
+        scalar Kestimate = 0;
+        for (const std::size_t i : members)
+        {
+            Kestimate += loads[i].dragCoeff;
+        }
+        if (pass_ == 1 || magSqr(groupFree_[g]) == 0)
+        {
+            groupK_[g] = Kestimate;
+        }
+        else
+        {
+            // no upper bound: a plate's drained resistance can be 100 x
+            // the sum of its spheres' estimates
+            groupK_[g] = secant
+            (
+                groupLoad(loads, trial, g) - groupPreviousF_[g],
+                groupTarget_[g] - groupPrevious_[g],
+                minChange, Kestimate, groupK_[g], GREAT
+            );
+        }
+    }
+
     forAll(loads, i)
     {
         const immersedBoundary::load& L = loads[i];
-        if (pass_ == 1 || P.group[i] >= 0)
+        const label g = P.group[i];
+        if (g >= 0)
+        {
+            Kt_[i] = groupK_[g]/groups[g].members.size();
+            Kr_[i] = L.spinDragCoeff;
+        }
+        else if (pass_ == 1)
         {
             Kt_[i] = L.dragCoeff;
             Kr_[i] = L.spinDragCoeff;
@@ -204,9 +271,58 @@ bool Foam::semiImplicitCoupling::converged
         }
     }
 
+    // Groups' free axes: Ubar_g = U_g,t + (F_g,t - F_g,applied)/K_g
+    const std::vector<dem::RigidGroup>& groups = trial.groups();
+    List<vector> groupBar(groupTarget_);
+    forAll(groupK_, g)
+    {
+        if (magSqr(groupFree_[g]) == 0 || !(groupK_[g] > 0))
+        {
+            continue;
+        }
+        vector applied(Zero);
+        for (const std::size_t i : groups[g].members)
+        {
+            applied += toVector(trial.appliedExternalForce(i));
+        }
+        groupBar[g] +=
+            cmptMultiply
+            (
+                groupLoad(loads, trial, g) - applied, groupFree_[g]
+            )/groupK_[g];
+        if (Uscale > 0)
+        {
+            mismatch_ = max
+            (
+                mismatch_,
+                groupK_[g]*dt*mag(groupBar[g] - groupTarget_[g])
+               /(groups[g].mass*Uscale)
+            );
+        }
+    }
+
     if (lastPass || mismatch_ <= tolerance)
     {
         return true;
+    }
+
+    groupPrevious_ = groupTarget_;
+    groupPreviousF_.setSize(groupK_.size());
+    forAll(groupK_, g)
+    {
+        groupPreviousF_[g] = groupLoad(loads, trial, g);
+    }
+    groupTarget_ = groupBar;
+    forAll(groupK_, g)
+    {
+        // members: the group's target on its free axes, the rest as the
+        // DEM moves them
+        const vector shift =
+            cmptMultiply(groupTarget_[g] - groupU0_[g], groupFree_[g]);
+        for (const std::size_t i : groups[g].members)
+        {
+            targetU_[i] = U0_[i] + shift;
+        }
     }
 
     // Next pass: the fluid forced with the step-mean motion of this one

@@ -28,7 +28,9 @@ Description
     which for a fluid step linear in the target (Stokes flow) is the
     exact slope along the change: the iterations then converge in about
     three passes in a transient and in one where the flow changes slowly.
-    Particles of rigid groups keep their prescribed velocity as target.
+    Rigid groups (plates) keep their prescribed velocity as target; their
+    free axes (the top plate's y) are iterated with the group's load and a
+    slope shared by its members.
 
 SourceFiles
     semiImplicitCoupling.C
@@ -76,6 +78,17 @@ class semiImplicitCoupling
         //- Largest relative momentum mismatch of the last pass
         scalar mismatch_;
 
+        // Rigid groups (plates): the free axes (the top plate's y) are
+        // iterated like a particle, with the group's total load and one
+        // slope K_g shared by its members (K_g/n each): the resistance of a
+        // plate pushing fluid through the packing (Darcy) is far above the
+        // sum of its spheres' estimates, and only the secant finds it
+
+            //- 1 on a group's free axes, 0 elsewhere
+            List<vector> groupFree_;
+            List<vector> groupU0_, groupTarget_, groupPrevious_, groupPreviousF_;
+            List<scalar> groupK_;
+
 
     // Private member functions
 
@@ -87,8 +100,17 @@ class semiImplicitCoupling
             const vector& dU,
             const scalar minChange,
             const scalar Kestimate,
-            const scalar Kprevious
+            const scalar Kprevious,
+            const scalar maxRatio = 10
         );
+
+        //- Sum of the members' loads along the group's free axes
+        vector groupLoad
+        (
+            const UList<immersedBoundary::load>& loads,
+            const dem::System& dem,
+            const label g
+        ) const;
 
 public:
 
