@@ -25,11 +25,16 @@ for case in sorted(glob.glob(os.path.join(work, "eta*_St*"))):
             for line in f:
                 rows.append([float(v) for v in line.split()])
     finite = all(math.isfinite(v) for r in rows for v in r)
-    ratio = math.nan
+    ratio = top = phi = uy = math.nan
     if rows:
-        ip = head.index("P_bottom")
         half = rows[len(rows) // 2:]
-        ratio = sum(r[ip] for r in half) / len(half) / pt["P"]
+        mean = lambda col: sum(r[head.index(col)] for r in half) / len(half)  # noqa: E731
+        ratio = mean("P_bottom") / pt["P"]
+        top = mean("P_top") / pt["P"]
+        phi = mean("phi")
+        uy = mean("Uy_top") / (pt["gammaDot"] * 1e-3)
+    load = [float(x) for x in open(os.path.join(case, "loadAverage")).read().split()] \
+        if os.path.exists(os.path.join(case, "loadAverage")) else []
     strain_run = steps * pt["deltaT"] * pt["gammaDot"]
     points.append({
         "St": pt["St"], "etaRatio": pt["etaRatio"], "deltaT": pt["deltaT"],
@@ -38,7 +43,12 @@ for case in sorted(glob.glob(os.path.join(work, "eta*_St*"))):
         "stable": code == 0 and finite and steps == pt["steps"],
         "maxOverlapOverD": max(overlaps) if overlaps else math.nan,
         "PbottomOverP": ratio,
+        "PtopOverP": top,
+        "phi": phi,
+        "phiStart": pt.get("phiStart", math.nan),
+        "UyTopOverGammaDotD": uy,
         "strainRun": strain_run,
+        "loadAverageBeforeAfter": load,
     })
 json.dump({"points": points}, sys.stdout, indent=1)
 print()

@@ -11,7 +11,8 @@
 #                "secondsPerStrain", "stable", "maxOverlapOverD",
 #                "PbottomOverP"}, ...]}
 # secondsPerStrain is the solver's wall time over the strain units run;
-# PbottomOverP the mean of P_bottom/P over the second half of the run;
+# PbottomOverP (PtopOverP, phi, UyTopOverGammaDotD: the top plate's rise) the mean over the
+# second half of the run; phiStart the packing's phi at the start;
 # maxOverlapOverD the largest overlap of the run (the solver's log);
 # stable: exit 0, no NaN in rheology.dat.
 #   ./run.sh [STRAIN]   (default 3)
@@ -32,8 +33,10 @@ do
     /usr/bin/python3 "$here/setupPoint.py" "$eta" "$st" "$strain" "$case"
     ( cd "$case" && rm -rf 0 && cp -r 0.orig 0 && blockMesh > log.blockMesh 2>&1 )
     # a failing (unstable) point is a result, not an error of this script
-    ( set +e; cd "$case"; /usr/bin/time -f "%e" -o wallTime suspensionFoam > log.suspensionFoam 2>&1
-      echo $? > exitCode )
+    # the 1-minute load average before and after (other jobs on the machine skew secondsPerStrain)
+    ( set +e; cd "$case"; cut -d' ' -f1 /proc/loadavg > loadAverage
+      /usr/bin/time -f "%e" -o wallTime suspensionFoam > log.suspensionFoam 2>&1
+      echo $? > exitCode; cut -d' ' -f1 /proc/loadavg >> loadAverage )
 done
 /usr/bin/python3 "$here/collect.py" "$work" "$strain" > "$here/results.json"
 cat "$here/results.json"

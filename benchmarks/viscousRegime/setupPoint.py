@@ -12,9 +12,9 @@ import runSweep as sweep  # noqa: E402
 eta_ratio, st, strain, case = float(sys.argv[1]), float(sys.argv[2]), float(sys.argv[3]), sys.argv[4]
 mu_f = 0.15
 eta, gamma_dot, pressure, dt, steps, k_phi = sweep.point_setup(eta_ratio, st, mu_f, strain)
-sweep.make_case(case, eta_ratio, st, mu_f, strain)
+phi_start = sweep.make_case(case, eta_ratio, st, mu_f, strain)
 sweep.foam_set(case, "writeInterval", steps, "system/controlDict")
 with open(os.path.join(case, "point.json"), "w") as f:
     json.dump({"St": st, "etaRatio": eta_ratio, "deltaT": dt, "steps": steps, "strain": strain,
-               "P": pressure, "gammaDot": gamma_dot}, f)
+               "P": pressure, "gammaDot": gamma_dot, "phiStart": phi_start}, f)
 print(f"{case}: St {st:g}, eta_f {eta:g} Pa s, dt {dt:.3g} s, {steps} steps")

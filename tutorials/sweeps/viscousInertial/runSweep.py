@@ -182,6 +182,7 @@ def make_case(case, eta_ratio, st, mu_f, strain):
     foam_set(case, "PIMPLE/nCorrectors", pressure_correctors(eta, dt), "system/fvSolution")
     foam_set(case, "endTime", f"{steps * dt:.8g}", "system/controlDict")
     foam_set(case, "writeInterval", max(1, steps // 4), "system/controlDict")
+    return phi_start
 
 
 def main():
