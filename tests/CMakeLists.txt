@@ -31,7 +31,13 @@ if(EXISTS ${SUSPENSIONFOAM_DIR}/src/particleIO/CMakeLists.txt)
     add_subdirectory(unit/particleIO)
 endif()
 
+# The FFT pressure solver's kernel (src/fftPoisson/kernel: FFTW, no OpenFOAM)
+if(EXISTS ${SUSPENSIONFOAM_DIR}/src/fftPoisson/kernel/channelPoisson.C)
+    add_subdirectory(unit/fftPoisson)
+endif()
+
 # Case tests
+add_subdirectory(cases/fftPoisson)
 add_subdirectory(cases/planeCouette)
 add_subdirectory(cases/solidFraction)
 add_subdirectory(cases/shearCellSetup)
