@@ -18,3 +18,11 @@ set_tests_properties(case.shearCell.restart PROPERTIES TIMEOUT 900
 add_test(NAME case.shearCell.topWall
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runTopWall ${CMAKE_CURRENT_BINARY_DIR}/topWall)
 set_tests_properties(case.shearCell.topWall PROPERTIES TIMEOUT 600)
+# The FFT pressure solver (tutorial default) against GAMG (one line away),
+# both to tolerance 1e-10: same fields, positions, rheology; fewer iterations
+add_test(NAME case.shearCell.pressureSolvers
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runPressureSolvers ${CMAKE_CURRENT_BINARY_DIR}/pressureSolvers)
+set_tests_properties(case.shearCell.pressureSolvers PROPERTIES TIMEOUT 300)
+add_test(NAME case.shearCell.pressureSolversParallel
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runPressureSolvers ${CMAKE_CURRENT_BINARY_DIR}/pressureSolversParallel 2 10)
+set_tests_properties(case.shearCell.pressureSolversParallel PROPERTIES TIMEOUT 300 PROCESSORS 2)
