@@ -1,0 +1,179 @@
+#!/bin/bash
+#------------------------------------------------------------------------------
+# Pressure solver benchmark: GAMG against the FFT solver (FFTPCG,
+# src/fftPoisson) on tutorials/shearCell's mesh (36 x 45 x 36, 160 + 32
+# spheres), serially and on 2 ranks; and one exact FFT solve at the paper's
+# 200 x 212 x 200 on one core (the kernel alone, no mesh).
+#
+# Same flow state: WARM steps from rest with the tutorial's settings, then
+# every timed run restarts from there with only the p solver changed (same
+# tolerance 1e-8 / relTol 0.01, pFinal relTol 0). A timed run makes 2S
+# steps and writes at S and 2S: the profiling (controlDict `profiling`)
+# difference between the two writes is the cost of steps S+1..2S, free of
+# the first step's set-up (GAMG agglomeration, FFT plans and grid map).
+# REPS repetitions, the two solvers back to back in each.
+#   pSolveSeconds     wall seconds per p solve (fvMatrix::solve.p, 2 a step)
+#   stepSeconds       median CPU seconds per step (ExecutionTime deltas,
+#                     steps S+2..2S), stepWallSeconds: profiling time.run()/S
+#   iterations        mean iterations per p solve
+# Writes results.json (and prints it), with the machine's load average
+# before and after: other jobs on a shared machine inflate wall times.
+#   ./run.sh [S [WARM [REPS]]]      (defaults 10 20 3)
+#------------------------------------------------------------------------------
+set -eo pipefail
+cd "$(dirname "$0")"
+here=$(pwd -P)
+. "$here/../../etc/bashrc"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+export OMPI_MCA_rmaps_base_oversubscribe=1
+S=${1:-10}
+warm=${2:-20}
+reps=${3:-3}
+work="$here/work"
+rm -rf "$work"; mkdir -p "$work"
+loadBefore=$(cut -d' ' -f1-3 /proc/loadavg)
+nproc=$(nproc)
+
+# 1. The exact solve alone: src/fftPoisson/kernel at 200 x 212 x 200
+mpicxx -std=c++11 -O3 -I"$SUSPENSIONFOAM_DIR/src/fftPoisson/kernel" \
+    "$SUSPENSIONFOAM_DIR/tests/unit/fftPoisson/testChannelPoisson.cpp" \
+    "$SUSPENSIONFOAM_DIR/src/fftPoisson/kernel/channelPoisson.C" -lfftw3 \
+    -o "$work/channelPoisson" 2> "$work/log.compile"
+"$work/channelPoisson" -bench 200 212 200 5 > "$work/exactSolve.json"
+echo "exact solve 200x212x200, 1 core: $(cat "$work/exactSolve.json")"
+
+# 2. The developed state
+base="$work/base"
+cp -r "$SUSPENSIONFOAM_DIR/tutorials/shearCell" "$base"
+dt=$(foamDictionary -entry deltaT -value "$base/system/controlDict" | sed 's|//.*||')
+( cd "$base"
+  ./Allclean > /dev/null
+  foamDictionary -entry endTime -set "$(awk "BEGIN{print $warm*$dt}")" system/controlDict > /dev/null
+  foamDictionary -entry writeInterval -set "$warm" system/controlDict > /dev/null
+  cp -r 0.orig 0
+  shearCellSetup > log.shearCellSetup 2>&1
+  blockMesh > log.blockMesh 2>&1
+  suspensionFoam > log.warmUp 2>&1
+  rm -rf 0
+  rm -rf postProcessing
+  foamDictionary -entry endTime -set "$(awk "BEGIN{print ($warm + 2*$S)*$dt}")" system/controlDict > /dev/null
+  foamDictionary -entry writeInterval -set "$S" system/controlDict > /dev/null
+  cat >> system/controlDict <<'EOD'
+profiling { active true; cpuInfo false; memInfo false; sysInfo false; }
+DebugSwitches { FFTPCG 1; }
+EOD
+  ) || { echo "warm-up failed: see $base/log.*"; exit 1; }
+echo "warm-up: $warm steps done"
+
+for rep in $(seq 1 "$reps")
+do
+    for np in 1 2
+    do
+        for solver in gamg fft
+        do
+            run="$work/${solver}_np${np}_rep$rep"
+            cp -r "$base" "$run"
+            ( cd "$run"
+              if [ "$solver" = gamg ]
+              then
+                  sed -i 's|^    p       { solver FFTPCG.*$|    p       { solver GAMG; smoother DIC; tolerance 1e-8; relTol 0.01; }|' \
+                      system/fvSolution
+              fi
+              if [ "$np" = 1 ]
+              then
+                  suspensionFoam > log.run 2>&1
+              else
+                  foamDictionary -entry numberOfSubdomains -set 2 system/decomposeParDict > /dev/null
+                  decomposePar -latestTime > log.decomposePar 2>&1
+                  mpirun -np 2 suspensionFoam -parallel < /dev/null > log.run 2>&1
+              fi ) || { echo "$solver np$np rep$rep failed: see $run/log.run"; exit 1; }
+            echo "rep $rep np $np $solver: done"
+        done
+    done
+done
+loadAfter=$(cut -d' ' -f1-3 /proc/loadavg)
+
+/usr/bin/python3 - "$work" "$S" "$warm" "$reps" "$loadBefore" "$loadAfter" "$nproc" <<'PY'
+import json, os, re, statistics, sys
+work, S, warm, reps = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4])
+loadBefore, loadAfter, nproc = sys.argv[5].split(), sys.argv[6].split(), int(sys.argv[7])
+
+def profiling(run, t):
+    """description -> (calls, totalTime) of the profiling written at time t"""
+    d = os.path.join(run, t) if os.path.isdir(os.path.join(run, t)) else os.path.join(run, "processor0", t)
+    text = open(os.path.join(d, "uniform", "profiling")).read()
+    out = {}
+    for m in re.finditer(r'description\s+"([^"]+)";\s*calls\s+(\d+);\s*totalTime\s+([0-9.eE+-]+);', text):
+        out[m.group(1)] = (int(m.group(2)), float(m.group(3)))
+    return out
+
+def times(run):
+    """the two timed writes (S and 2S steps after the warm state)"""
+    d = os.path.join(run, "processor0") if os.path.isdir(os.path.join(run, "processor0")) else run
+    ts = sorted((x for x in os.listdir(d) if re.fullmatch(r"[0-9.eE+-]+", x)), key=float)
+    return ts[-2], ts[-1]
+
+def analyse(run):
+    log = open(os.path.join(run, "log.run")).read()
+    t1, t2 = times(run)
+    a, b = profiling(run, t1), profiling(run, t2)
+    key = "fvMatrix::solve.p"
+    calls = b[key][0] - a[key][0]
+    pSolve = (b[key][1] - a[key][1]) / calls
+    runKey = next(k for k in b if k.startswith("time.run()"))
+    stepWall = (b[runKey][1] - a[runKey][1]) / S
+    et = [float(x) for x in re.findall(r"^ExecutionTime = ([0-9.eE+-]+) s", log, re.M)]
+    d = [y - x for x, y in zip(et, et[1:])][S:]        # steps S+2..2S
+    its = [int(n) for n in re.findall(r"Solving for p, .*No Iterations (\d+)", log)]
+    its = its[len(its) // 2:]                          # the second half
+    res = {"pSolveSeconds": pSolve, "stepSeconds": statistics.median(d),
+           "stepWallSeconds": stepWall, "iterations": sum(its) / len(its),
+           "pSolvesPerStep": calls / S}
+    stages = log[log.rfind("Wall time per step"):log.rfind("End")].strip()
+    res["stages"] = {m.group(1).strip(): float(m.group(2))
+                     for m in re.finditer(r"^\s+([a-zA-Z][^:]+): ([0-9.eE+-]+) s/step", stages, re.M)}
+    k = re.findall(r"FFTPCG: accumulated over (\d+) FFT solves: fft ([0-9.eE+-]+) s, transpose ([0-9.eE+-]+) s, tridiagonal ([0-9.eE+-]+) s", log)
+    if k:
+        n, f, tr, tri = k[-1]; n = int(n)
+        res["fftStagesPerPreconditioning"] = {"fft": float(f) / n, "transpose": float(tr) / n,
+                                              "tridiagonal": float(tri) / n, "count": n}
+    return res
+
+cells = int(re.search(r"nCells:\s+(\d+)", open(os.path.join(work, "base", "log.blockMesh")).read()).group(1))
+cases = []
+for np_ in (1, 2):
+    per = {s: [analyse(os.path.join(work, f"{s}_np{np_}_rep{r}")) for r in range(1, reps + 1)]
+           for s in ("gamg", "fft")}
+    entry = {"name": "tutorials/shearCell", "cells": cells, "ranks": np_,
+             "decomposition": "serial" if np_ == 1 else "simple (2 1 1): FFT redistributes"}
+    for s in ("gamg", "fft"):
+        runs = per[s]
+        entry[s] = {k: statistics.median(r[k] for r in runs)
+                    for k in ("pSolveSeconds", "stepSeconds", "stepWallSeconds", "iterations")}
+        entry[s]["repetitions"] = [{k: r[k] for k in ("pSolveSeconds", "stepSeconds", "stepWallSeconds")} for r in runs]
+        entry[s]["stages"] = runs[-1]["stages"]
+        if "fftStagesPerPreconditioning" in runs[-1]:
+            entry[s]["fftStagesPerPreconditioning"] = runs[-1]["fftStagesPerPreconditioning"]
+    entry["speedupPSolve"] = entry["gamg"]["pSolveSeconds"] / entry["fft"]["pSolveSeconds"]
+    entry["speedupStep"] = entry["gamg"]["stepSeconds"] / entry["fft"]["stepSeconds"]
+    cases.append(entry)
+    print(f"np {np_}: p solve GAMG {entry['gamg']['pSolveSeconds']*1e3:.1f} ms ({entry['gamg']['iterations']:.1f} it), "
+          f"FFT {entry['fft']['pSolveSeconds']*1e3:.1f} ms ({entry['fft']['iterations']:.1f} it), x{entry['speedupPSolve']:.2f}; "
+          f"step GAMG {entry['gamg']['stepSeconds']:.3f} s, FFT {entry['fft']['stepSeconds']:.3f} s, x{entry['speedupStep']:.2f}")
+
+exact = json.load(open(os.path.join(work, "exactSolve.json")))
+idle = max(float(loadBefore[0]), float(loadAfter[0])) < 0.5
+out = {"cases": cases,
+       "exactSolve": dict(exact, note="src/fftPoisson/kernel alone (FFTs, transposes, Thomas), one core, "
+                                      "no mesh mapping; median over reps"),
+       "settings": {"timedStepsPerRun": S, "warmUpSteps": warm, "repetitions": reps,
+                    "tolerance": "p 1e-8 relTol 0.01, pFinal relTol 0 (tutorial)",
+                    "pSolveSeconds": "wall, profiling fvMatrix::solve.p, steps S+1..2S",
+                    "stepSeconds": "CPU (ExecutionTime), median over steps S+2..2S"},
+       "machine": {"cores": nproc, "loadAverageBefore": loadBefore, "loadAfter": loadAfter,
+                   "idle": idle,
+                   "note": "idle = 1-min load below 0.5 before and after; otherwise other jobs "
+                           "shared the cores and wall times are inflated"}}
+json.dump(out, open(os.path.join(os.path.dirname(work), "results.json"), "w"), indent=1)
+print(json.dumps(out, indent=1))
+PY
