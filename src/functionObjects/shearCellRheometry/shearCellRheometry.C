@@ -15,6 +15,8 @@
 #include <cmath>
 #include <iomanip>
 #include <sstream>
+#include <string>
+#include <sstream>
 
 namespace Foam
 {
@@ -507,7 +509,16 @@ bool Foam::functionObjects::shearCellRheometry::execute()
     const List<scalar> row(measure(s));
     forAll(row, c)
     {
-        samples_[c].append(row[c]);
+        // Keep the sample as rheology.dat holds it (10 digits, below): a
+        // restarted run re-reads the earlier samples from that file, so the
+        // summary equals the uninterrupted run's only if both use the same
+        // rounded values (with unrounded ones the two differed in the last
+        // digit of a standard error whenever a value did not survive the
+        // 10-digit round trip)
+        std::ostringstream written;
+        written.precision(10);
+        written << row[c];
+        samples_[c].append(std::stod(written.str()));
     }
 
     if (Pstream::master())
