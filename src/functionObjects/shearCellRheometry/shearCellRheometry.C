@@ -16,7 +16,6 @@
 #include <iomanip>
 #include <sstream>
 #include <string>
-#include <sstream>
 
 namespace Foam
 {
