@@ -1,15 +1,18 @@
 #!/bin/bash
 #------------------------------------------------------------------------------
 # Pressure solver benchmark: GAMG against the FFT solver (FFTPCG,
-# src/fftPoisson) on tutorials/shearCell's mesh (36 x 45 x 36, 160 + 32
-# spheres), serially and on 2 ranks; and one exact FFT solve at the paper's
-# 200 x 212 x 200 on one core (the kernel alone, no mesh).
+# src/fftPoisson) serially and on 2 ranks on
+#   shearCell   tutorials/shearCell's mesh (36 x 45 x 36, 160 + 32 spheres)
+#   paperD8     tutorials/shearCellPaper at d/h = 8 (80 x 85 x 80 = 544,000
+#               cells, 773 + 98 spheres, dt 6e-5 as benchmarks/ibmOverhead)
+# and one exact FFT solve at the paper's 200 x 212 x 200 on one core (the
+# kernel alone, no mesh).
 #
 # Same flow state: WARM steps from rest with the tutorial's settings, then
 # every timed run restarts from there with only the p solver changed (same
 # tolerance 1e-8 / relTol 0.01, pFinal relTol 0). A timed run makes 2S
-# steps and writes at S and 2S: the profiling (controlDict `profiling`)
-# difference between the two writes is the cost of steps S+1..2S, free of
+# steps and writes every S steps: the profiling (controlDict `profiling`)
+# difference between the last two writes is the cost of S steps, free of
 # the first step's set-up (GAMG agglomeration, FFT plans and grid map).
 # REPS repetitions, the two solvers back to back in each.
 #   pSolveSeconds     wall seconds per p solve (fvMatrix::solve.p, 2 a step)
@@ -18,7 +21,11 @@
 #   iterations        mean iterations per p solve
 # Writes results.json (and prints it), with the machine's load average
 # before and after: other jobs on a shared machine inflate wall times.
-#   ./run.sh [S [WARM [REPS]]]      (defaults 10 20 3)
+#   ./run.sh [S [WARM [REPS [CASES]]]]   (defaults 10 20 3 "shearCell";
+#                                        CASES e.g. "shearCell paperD8")
+# A run that fails (e.g. killed by another user's job) is reported in
+# results.json ("failedRuns") and left out of the medians; ANALYSE_ONLY=1
+# re-analyses the existing work/ folder without running anything.
 #------------------------------------------------------------------------------
 set -eo pipefail
 cd "$(dirname "$0")"
@@ -29,10 +36,16 @@ export OMPI_MCA_rmaps_base_oversubscribe=1
 S=${1:-10}
 warm=${2:-20}
 reps=${3:-3}
+cases=${4:-shearCell}
 work="$here/work"
+nproc=$(nproc)
+if [ "${ANALYSE_ONLY:-0}" = 1 ]
+then
+    loadBefore=$(cat "$work/loadBefore"); loadAfter=$(cut -d' ' -f1-3 /proc/loadavg)
+else
 rm -rf "$work"; mkdir -p "$work"
 loadBefore=$(cut -d' ' -f1-3 /proc/loadavg)
-nproc=$(nproc)
+echo "$loadBefore" > "$work/loadBefore"
 
 # 1. The exact solve alone: src/fftPoisson/kernel at 200 x 212 x 200
 mpicxx -std=c++11 -O3 -I"$SUSPENSIONFOAM_DIR/src/fftPoisson/kernel" \
@@ -42,10 +55,24 @@ mpicxx -std=c++11 -O3 -I"$SUSPENSIONFOAM_DIR/src/fftPoisson/kernel" \
 "$work/channelPoisson" -bench 200 212 200 5 > "$work/exactSolve.json"
 echo "exact solve 200x212x200, 1 core: $(cat "$work/exactSolve.json")"
 
-# 2. The developed state
-base="$work/base"
-cp -r "$SUSPENSIONFOAM_DIR/tutorials/shearCell" "$base"
-dt=$(foamDictionary -entry deltaT -value "$base/system/controlDict" | sed 's|//.*||')
+# 2. Per case: the developed state, then the timed runs
+for case in $cases
+do
+base="$work/$case/base"
+mkdir -p "$work/$case"
+case "$case" in
+    shearCell)
+        cp -r "$SUSPENSIONFOAM_DIR/tutorials/shearCell" "$base"
+        dt=$(foamDictionary -entry deltaT -value "$base/system/controlDict" | sed 's|//.*||')
+        coeffs2="{ n (2 1 1); }" ;;         # the tutorial's own: redistributed
+    paperD8)
+        cp -r "$SUSPENSIONFOAM_DIR/tutorials/shearCellPaper" "$base"
+        foamDictionary -entry cellsPerD -set 8 "$base/system/shearCellDict" > /dev/null
+        dt=6e-5
+        foamDictionary -entry deltaT -set $dt "$base/system/controlDict" > /dev/null
+        coeffs2="{ n (1 2 1); }" ;;         # y slabs (Ny = 85: redistributed)
+    *) echo "run.sh: unknown case $case (shearCell paperD8)" 1>&2; exit 2 ;;
+esac
 ( cd "$base"
   ./Allclean > /dev/null
   foamDictionary -entry endTime -set "$(awk "BEGIN{print $warm*$dt}")" system/controlDict > /dev/null
@@ -62,8 +89,8 @@ dt=$(foamDictionary -entry deltaT -value "$base/system/controlDict" | sed 's|//.
 profiling { active true; cpuInfo false; memInfo false; sysInfo false; }
 DebugSwitches { FFTPCG 1; }
 EOD
-  ) || { echo "warm-up failed: see $base/log.*"; exit 1; }
-echo "warm-up: $warm steps done"
+  ) || { echo "$case warm-up failed: see $base/log.*"; exit 1; }
+echo "$case warm-up: $warm steps done"
 
 for rep in $(seq 1 "$reps")
 do
@@ -71,7 +98,7 @@ do
     do
         for solver in gamg fft
         do
-            run="$work/${solver}_np${np}_rep$rep"
+            run="$work/$case/${solver}_np${np}_rep$rep"
             cp -r "$base" "$run"
             ( cd "$run"
               if [ "$solver" = gamg ]
@@ -84,19 +111,23 @@ do
                   suspensionFoam > log.run 2>&1
               else
                   foamDictionary -entry numberOfSubdomains -set 2 system/decomposeParDict > /dev/null
+                  foamDictionary -entry coeffs -set "$coeffs2" system/decomposeParDict > /dev/null
                   decomposePar -latestTime > log.decomposePar 2>&1
                   mpirun -np 2 suspensionFoam -parallel < /dev/null > log.run 2>&1
-              fi ) || { echo "$solver np$np rep$rep failed: see $run/log.run"; exit 1; }
-            echo "rep $rep np $np $solver: done"
+              fi ) && echo "$case rep $rep np $np $solver: done" \
+                 || { echo "$case $solver np$np rep$rep FAILED: see $run/log.run"; touch "$run/FAILED"; }
         done
     done
 done
+done
 loadAfter=$(cut -d' ' -f1-3 /proc/loadavg)
+fi
 
-/usr/bin/python3 - "$work" "$S" "$warm" "$reps" "$loadBefore" "$loadAfter" "$nproc" <<'PY'
+/usr/bin/python3 - "$work" "$S" "$warm" "$reps" "$loadBefore" "$loadAfter" "$nproc" "$cases" <<'PY'
 import json, os, re, statistics, sys
 work, S, warm, reps = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4])
 loadBefore, loadAfter, nproc = sys.argv[5].split(), sys.argv[6].split(), int(sys.argv[7])
+caseNames = sys.argv[8].split()
 
 def profiling(run, t):
     """description -> (calls, totalTime) of the profiling written at time t"""
@@ -139,13 +170,26 @@ def analyse(run):
                                               "tridiagonal": float(tri) / n, "count": n}
     return res
 
-cells = int(re.search(r"nCells:\s+(\d+)", open(os.path.join(work, "base", "log.blockMesh")).read()).group(1))
 cases = []
-for np_ in (1, 2):
-    per = {s: [analyse(os.path.join(work, f"{s}_np{np_}_rep{r}")) for r in range(1, reps + 1)]
-           for s in ("gamg", "fft")}
-    entry = {"name": "tutorials/shearCell", "cells": cells, "ranks": np_,
-             "decomposition": "serial" if np_ == 1 else "simple (2 1 1): FFT redistributes"}
+failed = []
+names = {"shearCell": "tutorials/shearCell", "paperD8": "tutorials/shearCellPaper at d/h = 8"}
+decomp = {"shearCell": "simple (2 1 1): FFT redistributes", "paperD8": "simple (1 2 1), Ny = 85: FFT redistributes"}
+for case in caseNames:
+  cdir = os.path.join(work, case)
+  cells = int(re.search(r"nCells:\s+(\d+)", open(os.path.join(cdir, "base", "log.blockMesh")).read()).group(1))
+  for np_ in (1, 2):
+    per = {}
+    for s in ("gamg", "fft"):
+        per[s] = []
+        for r in range(1, reps + 1):
+            run = os.path.join(cdir, f"{s}_np{np_}_rep{r}")
+            log = os.path.join(run, "log.run")
+            if (not os.path.isdir(run) or os.path.exists(os.path.join(run, "FAILED"))
+                    or not re.search(r"^End", open(log).read() if os.path.exists(log) else "", re.M)):
+                failed.append(os.path.relpath(run, work)); continue
+            per[s].append(analyse(run))
+    entry = {"name": names[case], "cells": cells, "ranks": np_,
+             "decomposition": "serial" if np_ == 1 else decomp[case]}
     for s in ("gamg", "fft"):
         runs = per[s]
         entry[s] = {k: statistics.median(r[k] for r in runs)
@@ -156,16 +200,20 @@ for np_ in (1, 2):
             entry[s]["fftStagesPerPreconditioning"] = runs[-1]["fftStagesPerPreconditioning"]
     entry["speedupPSolve"] = entry["gamg"]["pSolveSeconds"] / entry["fft"]["pSolveSeconds"]
     entry["speedupStep"] = entry["gamg"]["stepSeconds"] / entry["fft"]["stepSeconds"]
+    entry["maxRelativeDifferenceP"] = None
+    entry["note"] = ("maxRelativeDifferenceP not measured here: with relTol 0.01 the runs differ at the "
+                     "relTol level by construction; agreement at tolerance 1e-10 is "
+                     "case.shearCell.pressureSolvers (U, p 1e-7, positions 1e-8 d)")
     cases.append(entry)
-    print(f"np {np_}: p solve GAMG {entry['gamg']['pSolveSeconds']*1e3:.1f} ms ({entry['gamg']['iterations']:.1f} it), "
+    print(f"{case} np {np_}: p solve GAMG {entry['gamg']['pSolveSeconds']*1e3:.1f} ms ({entry['gamg']['iterations']:.1f} it), "
           f"FFT {entry['fft']['pSolveSeconds']*1e3:.1f} ms ({entry['fft']['iterations']:.1f} it), x{entry['speedupPSolve']:.2f}; "
           f"step GAMG {entry['gamg']['stepSeconds']:.3f} s, FFT {entry['fft']['stepSeconds']:.3f} s, x{entry['speedupStep']:.2f}")
 
 exact = json.load(open(os.path.join(work, "exactSolve.json")))
 idle = max(float(loadBefore[0]), float(loadAfter[0])) < 0.5
-out = {"cases": cases,
+out = {"cases": cases, "failedRuns": failed,
        "exactSolve": dict(exact, note="src/fftPoisson/kernel alone (FFTs, transposes, Thomas), one core, "
-                                      "no mesh mapping; median over reps"),
+                                      "no mesh mapping; mean of 5 solves after a warm-up one"),
        "settings": {"timedStepsPerRun": S, "warmUpSteps": warm, "repetitions": reps,
                     "tolerance": "p 1e-8 relTol 0.01, pFinal relTol 0 (tutorial)",
                     "pSolveSeconds": "wall, profiling fvMatrix::solve.p, steps S+1..2S",
