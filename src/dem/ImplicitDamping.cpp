@@ -18,10 +18,8 @@ constexpr double acceptedError = 1e-8;
 } // namespace
 
 ImplicitDamping::ImplicitDamping(const ImplicitDamping& o)
-    : pairs_(o.pairs_), particleDof_(o.particleDof_), groupDof_(o.groupDof_), dofMass_(o.dofMass_),
-      ndof_(o.ndof_), triplets_(o.triplets_), A_(o.A_), rhs_(o.rhs_), u_(o.u_), force_(o.force_),
-      iterations_(o.iterations_), error_(o.error_)
 {
+    *this = o;   // the solver cg_ stays default-constructed (see the header)
 }
 
 ImplicitDamping& ImplicitDamping::operator=(const ImplicitDamping& o)

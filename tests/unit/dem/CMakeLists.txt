@@ -9,6 +9,7 @@ set(DEM_UNIT_TESTS
     test_momentum
     test_lubrication
     test_implicit_lubrication
+    test_system_copy
     test_external_drag
     test_rigid_plate
     test_rigid_rotation
