@@ -20,6 +20,29 @@ void putD(std::ostream& os, double v)
     std::snprintf(buf, sizeof buf, " %a", v);
     os << buf;
 }
+// A contact-law description with every 'key=<number>' rewritten as the
+// shortest decimal that reads back to the same double (ContactLaw::describe)
+std::string decimalLaw(const std::string& law)
+{
+    std::string out;
+    std::size_t i = 0;
+    while (i < law.size()) {
+        const char c = law[i];
+        out += c;
+        ++i;
+        if (c != '=') continue;
+        const std::size_t j = law.find_first_of(",)", i);
+        const std::string tok = law.substr(i, j == std::string::npos ? std::string::npos : j - i);
+        char* end = nullptr;
+        const double v = std::strtod(tok.c_str(), &end);
+        if (!tok.empty() && end != tok.c_str() && *end == '\0') {
+            out += formatDouble(v);
+            i += tok.size();
+        }
+    }
+    return out;
+}
+
 void putV(std::ostream& os, const Vec3& v) { putD(os, v.x()); putD(os, v.y()); putD(os, v.z()); }
 
 class Reader {
@@ -177,6 +200,9 @@ void Checkpoint::read(System& s, std::istream& is)
     const std::string lubTag = "lubrication=" + std::string(ReynoldsLubrication::typeName) + "(";
     if (ver < 3 && law.find(lubTag) != std::string::npos && !law.empty() && law.back() == ')')
         law.insert(law.size() - 1, ",integration=explicit");
+    // Checkpoints before the decimal law text hold hex floats: compare the
+    // numbers as doubles, whichever way they are written
+    law = decimalLaw(law);
     if (law != s.law_.describe())
         inputError("checkpoint: contact law '" + law + "' differs from the system's '" + s.law_.describe() + "'");
     r.expect("history-fields");

@@ -51,10 +51,11 @@ std::string ContactLaw::describe() const
     auto one = [&](const char* cat, const SubModelSpec& m) {
         s += std::string(s.empty() ? "" : " ") + cat + "=" + m.name + "(";
         bool firstItem = true;
-        char buf[64];
         for (const auto& kv : m.coeffs) {
-            std::snprintf(buf, sizeof buf, "%a", kv.second);
-            s += (firstItem ? "" : ",") + kv.first + "=" + buf;
+            // decimal, the shortest text that reads back to the same double:
+            // the checkpoint compares this text bit for bit and the restart
+            // refusal prints it (hex floats were exact but unreadable)
+            s += (firstItem ? "" : ",") + kv.first + "=" + formatDouble(kv.second);
             firstItem = false;
         }
         for (const auto& kv : m.options) {

@@ -37,6 +37,8 @@ Description
 #include "immersedBoundary.H"
 #include "particleSuspension.H"
 #include "clockTime.H"
+#include "checkNumberRange.H"
+#include "selectCompleteTime.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -52,6 +54,8 @@ int main(int argc, char *argv[])
 
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
+    #include "checkInputNumbers.H"
+    #include "startFromCompleteTime.H"
     #include "createTime.H"
     #include "createMesh.H"
     #include "createControl.H"

@@ -39,6 +39,7 @@ Usage
 #include "dictionary.H"
 #include "wordRes.H"
 #include "checkKeywords.H"
+#include "checkNumberRange.H"
 
 #include <chrono>
 #include <cstdio>
@@ -101,6 +102,9 @@ int main(int argc, char *argv[])
         dictPath.expand();
         if (!dictPath.isAbsolute()) dictPath = cwd()/dictPath;
     }
+
+    // 1e400 in the dictionary: a clear error, not SIGFPE in the tokenizer
+    checkNumberRange(dictPath);
 
     IFstream dictStream(dictPath);
     if (!dictStream.good())

@@ -47,22 +47,34 @@ static dem::Vec3 toVec3(const vector& v)
 
 
 //- One contact sub-model: 'model NAME;' plus coefficients (numbers) and
-//  options (words)
+//  options (words). Every category must be given: a left-out 'tangential'
+//  used to give frictionless contacts without a word, so there is no
+//  default for physics ('model none;' says none).
 static dem::SubModelSpec readSubModel
 (
     const dictionary& lawDict,
-    const word& category,
-    const word& defaultModel
+    const word& category
 )
 {
     dem::SubModelSpec spec;
-    spec.name = defaultModel;
-    const dictionary* dictPtr = lawDict.findDict(category);
-    if (!dictPtr)
+    const entry* ePtr = lawDict.findEntry(category, keyType::LITERAL);
+    if (!ePtr || !ePtr->isDict())
     {
-        return spec;
+        FatalIOErrorInFunction(lawDict)
+            << "Sub-model '" << category << "' "
+            << (ePtr ? "is not a dictionary" : "is missing") << " in "
+            << lawDict.name() << nl
+            << "    Name every contact sub-model explicitly (normal, damping,"
+            << " tangential, lubrication), e.g. '" << category
+            << " { model none; }' for none" << exit(FatalIOError);
     }
-    const dictionary& d = *dictPtr;
+    const dictionary& d = ePtr->dict();
+    if (!d.found("model", keyType::LITERAL))
+    {
+        FatalIOErrorInFunction(d)
+            << "Entry 'model' is missing in " << d.name()
+            << " (give 'model none;' for none)" << exit(FatalIOError);
+    }
     spec.name = d.get<word>("model");
     for (const entry& e : d)
     {
@@ -82,6 +94,19 @@ static dem::SubModelSpec readSubModel
         if (t.isNumber())
         {
             spec.coeffs[e.keyword()] = t.number();
+        }
+        else if
+        (
+            t.isWord()
+         && wordRe("[+-]?(nan|inf|infinity)", wordRe::ICASE).match(t.wordToken())
+        )
+        {
+            // OpenFOAM reads nan/inf as words: say what they are, not
+            // "unknown option"
+            FatalIOErrorInFunction(d)
+                << "Entry '" << e.keyword() << "' in " << d.name() << " = "
+                << t.wordToken() << " is not a finite number"
+                << exit(FatalIOError);
         }
         else if (t.isWord() || t.isString())
         {
@@ -250,10 +275,10 @@ void Foam::particleSuspension::buildSystem(const scalar nu)
     checkKeywords(lawDict, {"normal", "damping", "tangential", "lubrication"});
 
     dem::ContactLawSpec law;
-    law.normal = readSubModel(lawDict, "normal", "hertz");
-    law.damping = readSubModel(lawDict, "damping", "none");
-    law.tangential = readSubModel(lawDict, "tangential", "none");
-    law.lubrication = readSubModel(lawDict, "lubrication", "none");
+    law.normal = readSubModel(lawDict, "normal");
+    law.damping = readSubModel(lawDict, "damping");
+    law.tangential = readSubModel(lawDict, "tangential");
+    law.lubrication = readSubModel(lawDict, "lubrication");
 
     // Particles (read before the law: zetaMinRadius needs the radii)
     const dictionary& pDict = dict.subDict("particles");
