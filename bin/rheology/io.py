@@ -212,6 +212,73 @@ def find_rheology_dat(casedir):
     return [f for _, f in entries]
 
 
+def _run_history(pieces):
+    """The (path, names, data) pieces, in start-time order, that form the present run history.
+
+    A case re-run without removing postProcessing/ keeps the rheology.dat of earlier runs: a
+    file from a later start time is then stale, and merging it would splice another run's rows
+    into this one. A piece continues the history when it starts no later than the history's
+    last row (plus 1.5 sample intervals: a restart starts from a written time that the run
+    before it reached) and either its rows agree with the history's at the times both hold
+    (a restart continues bit for bit) or, where they disagree or share no time, it was written
+    after the history's files (a restart with changed settings). Otherwise it is dropped with a
+    warning that names it.
+    """
+    kept, t_end, newest = [], None, None
+    for path, names, data in pieces:
+        if data.shape[0] == 0:
+            continue
+        t = data[:, names.index("time")]
+        mtime = os.path.getmtime(path)
+        if not kept:
+            kept.append((path, names, data))
+            t_end, newest = t[-1], mtime
+            continue
+        hist_t = np.concatenate([d[:, n.index("time")] for _, n, d in kept])
+        steps = np.diff(np.unique(hist_t))
+        tol = 1.5 * float(np.median(steps)) if steps.size else 0.0
+        tol = max(tol, 1e-9 * abs(t_end))
+        why = None
+        if t[0] > t_end + tol:
+            why = (f"it starts at t = {t[0]:g}, after the end of the run history at "
+                   f"t = {t_end:g}")
+        else:
+            agree, common = _rows_agree(kept, names, data)
+            if not agree and mtime < newest:
+                why = ((f"its rows differ from the run history's at {common} common time(s)"
+                        if common else "it shares no sample time with the run history")
+                       + " and it is older than the history's files")
+        if why:
+            warnings.warn(f"{path}: dropped {data.shape[0]} row(s), t = {t[0]:g} .. {t[-1]:g}, "
+                          f"as left by an earlier run of the case: {why}")
+            continue
+        kept.append((path, names, data))
+        t_end, newest = t[-1], max(newest, mtime)
+    return kept
+
+
+def _rows_agree(kept, names, data):
+    """(rows agree at the common times, number of common times) of a piece and the history."""
+    t = data[:, names.index("time")]
+    common = 0
+    for _, hn, hd in kept:
+        ht = hd[:, hn.index("time")]
+        idx_h, idx_p = [], []
+        for i, x in enumerate(t):
+            j = np.flatnonzero(np.isclose(ht, x, rtol=1e-12, atol=0))
+            if j.size:
+                idx_h.append(j[0])
+                idx_p.append(i)
+        if not idx_h:
+            continue
+        common += len(idx_h)
+        for n in names:
+            if n in hn and not np.allclose(hd[idx_h, hn.index(n)], data[idx_p, names.index(n)],
+                                           rtol=1e-9, atol=0, equal_nan=True):
+                return False, common
+    return common > 0, common
+
+
 def read_dat_file(path):
     """One rheology.dat -> (column names, 2-D float array).
 
@@ -267,10 +334,12 @@ def load_rheology_dat(casedir, gammaDot=None):
     pieces, allnames = [], []
     for f in files:
         names, data = read_dat_file(f)
-        pieces.append((names, data))
+        pieces.append((f, names, data))
+    pieces = _run_history(pieces)
+    for _, names, _ in pieces:
         allnames += [n for n in names if n not in allnames]
     out = {n: np.empty(0) for n in allnames}
-    for names, data in pieces:
+    for _, names, data in pieces:
         if data.shape[0] == 0:
             continue
         t = data[:, names.index("time")]

@@ -3,7 +3,8 @@
 #                data with 1 % noise; alpha_mu by collapse; chi and stress-split fits;
 #                calibration of the standard errors over 40 noise realisations
 #   post.table   collect round trip on synthetic summary.json files (library and CLI);
-#                rheology.dat restarts, unknown columns, truncated lines
+#                rheology.dat restarts, unknown columns, truncated lines, stale rows of an
+#                earlier run dropped with a warning (issue 12)
 #   post.plots   the figures are non-empty PNGs (collect, case, library)
 #   post.errors  malformed summary.json / rheology.dat and empty sweeps: clear errors naming the
 #                file and key, non-zero exit

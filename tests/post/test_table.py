@@ -1,5 +1,6 @@
 """post.table: collect round trip on synthetic summary.json files (library and CLI), and the
-rheology.dat reader (restarts, unknown columns, a half-written last line)."""
+rheology.dat reader (restarts, unknown columns, a half-written last line, stale rows left
+by an earlier run of the case)."""
 import csv
 import json
 import math
@@ -160,6 +161,61 @@ class RheologyDat(unittest.TestCase):
             np.testing.assert_array_equal(s["phi"], [0.5, 0.5, 0.5, 0.6, 0.6])
             np.testing.assert_array_equal(s["newColumn"][3:], [7.0, 7.0])
             self.assertTrue(np.all(np.isnan(s["newColumn"][:3])))
+
+    def test_stale_rows_of_an_earlier_run_dropped(self):
+        # issue 12: an earlier run left postProcessing/rheology/0.1/ (a restart at t = 0.1);
+        # the case was re-run from 0 to 0.05 without removing postProcessing/: the 0.1 rows
+        # were merged into the new run without a word
+        with tempfile.TemporaryDirectory(prefix="postDat") as root:
+            params = {"eta_f": 0.1, "rho_p": 1000.0, "d": 1e-3, "gammaDot": 2.0, "mu_f": 0.15}
+            names = ["time", "strain", "phi"]
+            old = [[t, 2 * t, 0.7] for t in (0.1, 0.125, 0.15)]
+            new = [[t, 2 * t, 0.5] for t in (0.0, 0.025, 0.05)]
+            synth.write_case(root, "c", params, {"phi": (0.5, 0), "P": (10, 0), "mu": (0.3, 0)},
+                             dat={"0.1": (names, old), "0": (names, new)})
+            with warnings.catch_warnings(record=True) as w:
+                warnings.simplefilter("always")
+                s = io.load_rheology_dat(os.path.join(root, "c"))
+            np.testing.assert_array_equal(s["time"], [0.0, 0.025, 0.05])
+            msg = [str(x.message) for x in w if "dropped" in str(x.message)]
+            self.assertEqual(len(msg), 1, msg)
+            self.assertIn(os.path.join("rheology", "0.1", "rheology.dat"), msg[0])
+            self.assertIn("t = 0.1 .. 0.15", msg[0])
+
+    def test_stale_restart_file_older_and_different_dropped(self):
+        # an earlier run restarted at 0.1 (rows phi 0.7); the case re-run from 0 to 0.15 (rows
+        # phi 0.5) overwrote 0/: the older 0.1 rows must not replace the new ones
+        with tempfile.TemporaryDirectory(prefix="postDat") as root:
+            params = {"eta_f": 0.1, "rho_p": 1000.0, "d": 1e-3, "gammaDot": 2.0, "mu_f": 0.15}
+            names = ["time", "phi"]
+            times = [0.0, 0.05, 0.1, 0.15]
+            synth.write_case(root, "c", params, {"phi": (0.5, 0), "P": (10, 0), "mu": (0.3, 0)},
+                             dat={"0.1": (names, [[0.1, 0.7], [0.15, 0.7]]),
+                                  "0": (names, [[t, 0.5] for t in times])})
+            base = os.path.join(root, "c", "postProcessing", "rheology")
+            os.utime(os.path.join(base, "0.1", "rheology.dat"), (1e9, 1e9))   # older
+            with warnings.catch_warnings(record=True) as w:
+                warnings.simplefilter("always")
+                s = io.load_rheology_dat(os.path.join(root, "c"))
+            np.testing.assert_array_equal(s["time"], times)
+            np.testing.assert_array_equal(s["phi"], [0.5] * 4)
+            self.assertTrue(any("dropped 2 row(s)" in str(x.message) for x in w))
+
+    def test_exact_restart_kept_without_warning(self):
+        # a restart continues bit for bit: the common rows agree, whatever the file times
+        with tempfile.TemporaryDirectory(prefix="postDat") as root:
+            params = {"eta_f": 0.1, "rho_p": 1000.0, "d": 1e-3, "gammaDot": 2.0, "mu_f": 0.15}
+            names = ["time", "phi"]
+            rows = [[t, 0.5 + t] for t in (0.0, 0.05, 0.1, 0.15, 0.2)]
+            synth.write_case(root, "c", params, {"phi": (0.5, 0), "P": (10, 0), "mu": (0.3, 0)},
+                             dat={"0": (names, rows[:4]), "0.1": (names, rows[2:])})
+            base = os.path.join(root, "c", "postProcessing", "rheology")
+            os.utime(os.path.join(base, "0.1", "rheology.dat"), (1e9, 1e9))   # cp without -p
+            with warnings.catch_warnings(record=True) as w:
+                warnings.simplefilter("always")
+                s = io.load_rheology_dat(os.path.join(root, "c"))
+            np.testing.assert_array_equal(s["time"], [r[0] for r in rows])
+            self.assertFalse([str(x.message) for x in w])
 
     def test_no_strain_column_uses_gammaDot(self):
         with tempfile.TemporaryDirectory(prefix="postDat") as root:

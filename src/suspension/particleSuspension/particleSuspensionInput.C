@@ -306,6 +306,14 @@ void Foam::particleSuspension::buildSystem(const scalar nu)
         auto absolute = [&](const std::string& rel, const std::string& abs, const scalar scale)
         {
             if (!c.count(rel)) return;
+            // checked here: libdem sees only the absolute value, and its
+            // message would name neither the keyword nor the value given
+            if (!(c[rel] > 0))
+            {
+                FatalIOErrorInFunction(d)
+                    << "Entry '" << rel.c_str() << "' in " << d.name() << " = "
+                    << c[rel] << " must be > 0" << exit(FatalIOError);
+            }
             if (c.count(abs))
             {
                 FatalIOErrorInFunction(d)
@@ -361,11 +369,29 @@ void Foam::particleSuspension::buildSystem(const scalar nu)
                 << " (DEM sub-steps per collision time; fewer do not"
                 << " resolve a contact)" << exit(FatalIOError);
         }
-        opt.dt = dd->getOrDefault<scalar>("dt", 0);
-        opt.skin = dd->getOrDefault<scalar>("skin", 0);
-        opt.referenceSpeed = dd->getOrDefault<scalar>("referenceSpeed", 0);
-        opt.overlapTolerance =
-            dd->getOrDefault<scalar>("overlapTolerance", opt.overlapTolerance);
+        // checked here, not in libdem, so that the message names this
+        // dictionary (0 = automatic for dt, skin and referenceSpeed)
+        auto nonNegative = [dd](const word& key, const scalar def)
+        {
+            const scalar v = dd->getOrDefault<scalar>(key, def);
+            if (!(v >= 0))
+            {
+                FatalIOErrorInFunction(*dd)
+                    << "Entry '" << key << "' in " << dd->name() << " = " << v
+                    << " must be >= 0" << exit(FatalIOError);
+            }
+            return v;
+        };
+        opt.dt = nonNegative("dt", 0);
+        opt.skin = nonNegative("skin", 0);
+        opt.referenceSpeed = nonNegative("referenceSpeed", 0);
+        opt.overlapTolerance = nonNegative("overlapTolerance", opt.overlapTolerance);
+        if (!(opt.overlapTolerance > 0))
+        {
+            FatalIOErrorInFunction(*dd)
+                << "Entry 'overlapTolerance' in " << dd->name() << " = "
+                << opt.overlapTolerance << " must be > 0" << exit(FatalIOError);
+        }
     }
 
     // The DEM box is the mesh's box, periodic where the mesh is
@@ -491,9 +517,18 @@ void Foam::particleSuspension::buildSystem(const scalar nu)
     }
     catch (const std::exception& err)
     {
+        // libdem's "option dt = ... exceeds the collision time" is about
+        // the dem dictionary, not the particles
+        const std::string what(err.what());
+        if (what.compare(0, 7, "option ") == 0 && dict.found("dem"))
+        {
+            FatalIOErrorInFunction(dict.subDict("dem"))
+                << "Invalid DEM set-up in " << dict.subDict("dem").name()
+                << ": " << what.c_str() << exit(FatalIOError);
+        }
         FatalIOErrorInFunction(pDict)
             << "Invalid particle set-up in " << source.c_str() << ": "
-            << err.what() << exit(FatalIOError);
+            << what.c_str() << exit(FatalIOError);
     }
 
     Info<< "particleSuspension: " << rows.size() << " particles, "
