@@ -312,10 +312,14 @@ void Checkpoint::writeFile(const System& s, const std::string& path)
         std::ofstream f(tmp, std::ios::trunc);
         if (!f) throw IOError("checkpoint file '" + tmp + "' cannot be opened for writing: " + std::strerror(errno));
         write(s, f);
+        errno = 0;
         f.flush();
         if (!f) {
+            // the system's reason (ENOSPC: "No space left on device") when it set one
+            const int e = errno;
             std::remove(tmp.c_str());
-            throw IOError("writing the checkpoint file '" + tmp + "' failed (disk full?)");
+            throw IOError("writing the checkpoint file '" + tmp + "' failed: " +
+                          (e ? std::strerror(e) : "disk full?") + " (nothing renamed)");
         }
     }
     if (std::rename(tmp.c_str(), path.c_str()) != 0) {

@@ -57,6 +57,7 @@ int main(int argc, char *argv[])
     #include "checkInputNumbers.H"
     #include "startFromCompleteTime.H"
     #include "createTime.H"
+    #include "checkStartTimeNumbers.H"
     #include "createMesh.H"
     #include "createControl.H"
     #include "createTimeControls.H"

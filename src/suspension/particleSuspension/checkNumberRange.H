@@ -19,7 +19,9 @@ Description
 
     Scanned: the regular files directly in system/ and constant/ (the
     dictionaries and the files they #include; constant/polyMesh is a folder
-    and is skipped), below a size bound, text only.
+    and is skipped) and, once Time has chosen it, in the start time
+    directory (ascii fields: 'internalField uniform (1e400 0 0)'); below a
+    size bound, text only (binary fields are skipped).
     Header-only, so that utilities use it without linking the library.
 
 \*---------------------------------------------------------------------------*/
@@ -163,16 +165,21 @@ inline void checkNumberRange(const fileName& path)
 }
 
 
+//- Check the files directly in a directory (a time directory's fields)
+inline void checkDirNumberRange(const fileName& dir)
+{
+    for (const fileName& f : readDir(dir, fileName::FILE))
+    {
+        checkNumberRange(dir/f);
+    }
+}
+
+
 //- Check the files directly in CASE/system and CASE/constant
 inline void checkCaseNumberRange(const fileName& casePath)
 {
-    for (const word dir : {"system", "constant"})
-    {
-        for (const fileName& f : readDir(casePath/dir, fileName::FILE))
-        {
-            checkNumberRange(casePath/dir/f);
-        }
-    }
+    checkDirNumberRange(casePath/"system");
+    checkDirNumberRange(casePath/"constant");
 }
 
 } // End namespace Foam

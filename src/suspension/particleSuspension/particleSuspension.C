@@ -11,6 +11,8 @@
 #include "particleIO/ContactNetworkWriter.hpp"
 #include "particleIO/TimeSeriesWriter.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <iomanip>
 
@@ -331,13 +333,15 @@ bool Foam::particleSuspension::writeObject
             os << M[p].x() << ' ' << M[p].y() << ' ' << M[p].z() << ' '
                << L[p].x() << ' ' << L[p].y() << ' ' << L[p].z() << '\n';
         }
+        errno = 0;
         os.flush();
         if (!os)
         {
+            const int e = errno;
             rm(ibTmp);
             FatalErrorInFunction
-                << "Cannot write the restart file " << ibTmp << " (disk full?)"
-                << exit(FatalError);
+                << "Cannot write the restart file " << ibTmp << ": "
+                << (e ? std::strerror(e) : "disk full?") << exit(FatalError);
         }
     }
     if (!mv(ibTmp, ibPath))

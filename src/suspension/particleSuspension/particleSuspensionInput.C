@@ -15,6 +15,7 @@ Description
 #include "IFstream.H"
 #include "wordRes.H"
 
+#include <cmath>
 #include <sstream>
 #include <vector>
 
@@ -153,6 +154,13 @@ static List<FixedList<scalar, 5>> readParticleRows
         {
             for (label k = 0; k < 4; ++k) rows[i][k] = list[i][k];
             rows[i][4] = defaultDensity;
+            if (!(rows[i][3] > 0))
+            {
+                FatalIOErrorInFunction(pDict)
+                    << "Entry 'list' in " << pDict.name() << ": radius of row "
+                    << i << " = " << rows[i][3] << " must be > 0"
+                    << exit(FatalIOError);
+            }
         }
         return rows;
     }
@@ -202,6 +210,15 @@ static List<FixedList<scalar, 5>> readParticleRows
         FixedList<scalar, 5> row;
         for (label k = 0; k < 4; ++k) row[k] = v[k];
         row[4] = v.size() == 5 ? v[4] : defaultDensity;
+        // here, with the line: a negative radius would otherwise first show
+        // as a derived lubrication length (zetaMin from the mean radius)
+        if (!(row[3] > 0) || !(row[4] > 0) || !std::isfinite(row[3]) || !std::isfinite(row[4]))
+        {
+            FatalIOErrorInFunction(pDict)
+                << "Particle file '" << path << "' line " << lineNo
+                << ": radius " << row[3] << " and density " << row[4]
+                << " must be > 0 and finite" << exit(FatalIOError);
+        }
         buf.append(row);
     }
     rows.transfer(buf);

@@ -16,17 +16,19 @@ Description
 
     A time directory T that is not the case's earliest time is incomplete
     when
-      - it holds no file at all (killed right after mkdir), or
-      - an OpenFOAM file in it (the files of T and T/uniform/time) is empty or does not end
-        with the end divider '// ***...*** //' that OpenFOAM writes last
-        (truncated), or
+      - it holds no field file and no uniform/time (killed right after
+        mkdir), or
       - T/uniform/time exists (OpenFOAM writes it first, so the solver wrote
-        T) but U, p or phi is missing, or the particles' restart state
+        T) and an OpenFOAM file in it (the files of T and T/uniform/time) is
+        empty or does not end with the end divider '// ***...*** //' that
+        OpenFOAM writes last (truncated), or U, p or phi is missing, or the
+        particles' restart state
         uniform/suspension/{dem.checkpoint,immersedBoundary.state} is
         missing in a case with constant/suspensionProperties (unless
         'reseedParticles yes;' asks for new particles).
-    A time directory that the user made (no uniform/time, e.g. a copy of 0/)
-    is left to the solver's own checks. Compressed fields (.gz) are taken
+    A time directory that the user made (no uniform/time, e.g. a copy of 0/,
+    whose files need not end with the divider) is left to the solver's own
+    checks. Compressed fields (.gz) are taken
     as written.
 
     startFrom latestTime: an incomplete latest time directory is renamed
@@ -102,19 +104,19 @@ inline std::string incompleteTimeDir
     const fileName dir(caseDir/timeDir);
     const fileNameList files(readDir(dir, fileName::FILE));
     const bool solverWritten = isFile(dir/"uniform"/"time");
-    if (files.empty() && !solverWritten && readDir(dir, fileName::DIRECTORY).empty())
+    if (files.empty() && !solverWritten)
     {
-        return "it is empty";
+        return "it holds no field file";
+    }
+    if (!solverWritten)
+    {
+        return "";
     }
     for (const fileName& f : files)
     {
         if (f.hasExt("gz")) continue;
         const std::string why(incompleteFoamFile(dir/f));
         if (!why.empty()) return f + " " + why;
-    }
-    if (!solverWritten)
-    {
-        return "";
     }
     {
         const std::string why(incompleteFoamFile(dir/"uniform"/"time"));
@@ -153,6 +155,7 @@ inline void selectCompleteTime(const argList& args)
         IFstream is(rootCase/"system"/"controlDict");
         if (!is.good()) return;       // Time's own error names the file
         controlDict.read(is);
+        controlDict.name() = is.name();   // for the messages
     }
     const word startFrom(controlDict.getOrDefault<word>("startFrom", "startTime"));
 
