@@ -11,7 +11,9 @@
 # 15 strain units = 0.15 s = 1000 steps in the tutorial). Writes results.json
 # next to this script; exits non-zero when a check fails. About 13 minutes on
 # 2 cores for 50 strain units.
-#   ./run.sh [STRAIN] [NPROCS]
+#   ./run.sh [STRAIN] [NPROCS]            from scratch
+#   ./run.sh [STRAIN] [NPROCS] resume     continue work/shearCell (startFrom
+#                                         latestTime; the log is appended)
 #------------------------------------------------------------------------------
 set -eo pipefail
 cd "$(dirname "$0")"
@@ -19,20 +21,33 @@ here=$(pwd -P)
 . "$here/../../etc/bashrc"
 strain=${1:-50}
 nProcs=${2:-2}
+mode=${3:-new}
 work="$here/work"
-rm -rf "$work"; mkdir -p "$work"
 case="$work/shearCell"
-cp -r "$SUSPENSIONFOAM_DIR/tutorials/shearCell" "$case"
+if [ "$mode" != resume ]; then
+    rm -rf "$work"; mkdir -p "$work"
+    cp -r "$SUSPENSIONFOAM_DIR/tutorials/shearCell" "$case"
+    (cd "$case" && ./Allclean > /dev/null 2>&1 || true)
+fi
 cd "$case"
-./Allclean > /dev/null 2>&1 || true
 gammaDot=$(foamDictionary -entry gammaDot -value system/shearCellDict)
 Pimposed=$(foamDictionary -entry P -value system/shearCellDict)
 endTime=$(awk "BEGIN{printf \"%.8g\", $strain/$gammaDot}")
 foamDictionary -entry endTime -set "$endTime" system/controlDict > /dev/null
 start=$SECONDS
 set +e
-if [ "$nProcs" -gt 1 ]; then ./Allrun -parallel "$nProcs"; else ./Allrun; fi > log.Allrun 2>&1
-rc=$?
+if [ "$mode" = resume ]; then
+    if [ "$nProcs" -gt 1 ]; then
+        mpirun -np "$nProcs" suspensionFoam -parallel >> log.suspensionFoam 2>&1
+    else
+        suspensionFoam >> log.suspensionFoam 2>&1
+    fi
+    rc=$?
+    "$SUSPENSIONFOAM_DIR/bin/suspensionPost" case . >> log.Allrun 2>&1 || rc=1
+else
+    if [ "$nProcs" -gt 1 ]; then ./Allrun -parallel "$nProcs"; else ./Allrun; fi > log.Allrun 2>&1
+    rc=$?
+fi
 set -e
 wall=$((SECONDS - start))
 /usr/bin/python3 - "$case" "$strain" "$rc" "$wall" "$nProcs" "$Pimposed" > "$here/results.json" <<'PY'

@@ -29,8 +29,9 @@ tw, q, par = summary["topWall"], summary["quantities"], summary["parameters"]
 print(f"{n} samples; topWall {tw}")
 
 # 2. summary.json flags the window; the last sample touches
-m = re.search(r"cutoff=([^,)]+),etaF=([^,)]+),zetaMin=([^,)]+)", log)   # the law, hex floats
-cutoff, eta, zeta_min = (float.fromhex(x) for x in m.groups())
+# the law: decimal, the shortest text that reads back to the same double (hex in older logs)
+m = re.search(r"cutoff=([^,)]+),etaF=([^,)]+),zetaMin=([^,)]+)", log)
+cutoff, eta, zeta_min = (float.fromhex(x) if "0x" in x else float(x) for x in m.groups())
 # cutoffRadius 0.6667 of the tutorial: relative to the mean radius of the mobile spheres, which
 # shearCellSetup makes exactly d/2 (the plates, 1.3 d, do not count)
 if not math.isclose(cutoff, 0.6667 * 0.5 * summary["parameters"]["d"], rel_tol=1e-12):
