@@ -39,6 +39,8 @@ Description
 #include "immersedBoundary.H"
 #include "particleSuspension.H"
 #include "clockTime.H"
+#include "checkNumberRange.H"
+#include "selectCompleteTime.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -54,7 +56,10 @@ int main(int argc, char *argv[])
 
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
+    #include "checkInputNumbers.H"
+    #include "startFromCompleteTime.H"
     #include "createTime.H"
+    #include "checkStartTimeNumbers.H"
     #include "createMesh.H"
     #include "createControl.H"
     #include "createTimeControls.H"

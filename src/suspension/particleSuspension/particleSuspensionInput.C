@@ -15,6 +15,7 @@ Description
 #include "IFstream.H"
 #include "wordRes.H"
 
+#include <cmath>
 #include <sstream>
 #include <vector>
 
@@ -47,22 +48,34 @@ static dem::Vec3 toVec3(const vector& v)
 
 
 //- One contact sub-model: 'model NAME;' plus coefficients (numbers) and
-//  options (words)
+//  options (words). Every category must be given: a left-out 'tangential'
+//  used to give frictionless contacts without a word, so there is no
+//  default for physics ('model none;' says none).
 static dem::SubModelSpec readSubModel
 (
     const dictionary& lawDict,
-    const word& category,
-    const word& defaultModel
+    const word& category
 )
 {
     dem::SubModelSpec spec;
-    spec.name = defaultModel;
-    const dictionary* dictPtr = lawDict.findDict(category);
-    if (!dictPtr)
+    const entry* ePtr = lawDict.findEntry(category, keyType::LITERAL);
+    if (!ePtr || !ePtr->isDict())
     {
-        return spec;
+        FatalIOErrorInFunction(lawDict)
+            << "Sub-model '" << category << "' "
+            << (ePtr ? "is not a dictionary" : "is missing") << " in "
+            << lawDict.name() << nl
+            << "    Name every contact sub-model explicitly (normal, damping,"
+            << " tangential, lubrication), e.g. '" << category
+            << " { model none; }' for none" << exit(FatalIOError);
     }
-    const dictionary& d = *dictPtr;
+    const dictionary& d = ePtr->dict();
+    if (!d.found("model", keyType::LITERAL))
+    {
+        FatalIOErrorInFunction(d)
+            << "Entry 'model' is missing in " << d.name()
+            << " (give 'model none;' for none)" << exit(FatalIOError);
+    }
     spec.name = d.get<word>("model");
     for (const entry& e : d)
     {
@@ -82,6 +95,19 @@ static dem::SubModelSpec readSubModel
         if (t.isNumber())
         {
             spec.coeffs[e.keyword()] = t.number();
+        }
+        else if
+        (
+            t.isWord()
+         && wordRe("[+-]?(nan|inf|infinity)", wordRe::ICASE).match(t.wordToken())
+        )
+        {
+            // OpenFOAM reads nan/inf as words: say what they are, not
+            // "unknown option"
+            FatalIOErrorInFunction(d)
+                << "Entry '" << e.keyword() << "' in " << d.name() << " = "
+                << t.wordToken() << " is not a finite number"
+                << exit(FatalIOError);
         }
         else if (t.isWord() || t.isString())
         {
@@ -128,6 +154,13 @@ static List<FixedList<scalar, 5>> readParticleRows
         {
             for (label k = 0; k < 4; ++k) rows[i][k] = list[i][k];
             rows[i][4] = defaultDensity;
+            if (!(rows[i][3] > 0))
+            {
+                FatalIOErrorInFunction(pDict)
+                    << "Entry 'list' in " << pDict.name() << ": radius of row "
+                    << i << " = " << rows[i][3] << " must be > 0"
+                    << exit(FatalIOError);
+            }
         }
         return rows;
     }
@@ -177,6 +210,15 @@ static List<FixedList<scalar, 5>> readParticleRows
         FixedList<scalar, 5> row;
         for (label k = 0; k < 4; ++k) row[k] = v[k];
         row[4] = v.size() == 5 ? v[4] : defaultDensity;
+        // here, with the line: a negative radius would otherwise first show
+        // as a derived lubrication length (zetaMin from the mean radius)
+        if (!(row[3] > 0) || !(row[4] > 0) || !std::isfinite(row[3]) || !std::isfinite(row[4]))
+        {
+            FatalIOErrorInFunction(pDict)
+                << "Particle file '" << path << "' line " << lineNo
+                << ": radius " << row[3] << " and density " << row[4]
+                << " must be > 0 and finite" << exit(FatalIOError);
+        }
         buf.append(row);
     }
     rows.transfer(buf);
@@ -250,10 +292,10 @@ void Foam::particleSuspension::buildSystem(const scalar nu)
     checkKeywords(lawDict, {"normal", "damping", "tangential", "lubrication"});
 
     dem::ContactLawSpec law;
-    law.normal = readSubModel(lawDict, "normal", "hertz");
-    law.damping = readSubModel(lawDict, "damping", "none");
-    law.tangential = readSubModel(lawDict, "tangential", "none");
-    law.lubrication = readSubModel(lawDict, "lubrication", "none");
+    law.normal = readSubModel(lawDict, "normal");
+    law.damping = readSubModel(lawDict, "damping");
+    law.tangential = readSubModel(lawDict, "tangential");
+    law.lubrication = readSubModel(lawDict, "lubrication");
 
     // Particles (read before the law: zetaMinRadius needs the radii)
     const dictionary& pDict = dict.subDict("particles");
@@ -281,6 +323,14 @@ void Foam::particleSuspension::buildSystem(const scalar nu)
         auto absolute = [&](const std::string& rel, const std::string& abs, const scalar scale)
         {
             if (!c.count(rel)) return;
+            // checked here: libdem sees only the absolute value, and its
+            // message would name neither the keyword nor the value given
+            if (!(c[rel] > 0))
+            {
+                FatalIOErrorInFunction(d)
+                    << "Entry '" << rel.c_str() << "' in " << d.name() << " = "
+                    << c[rel] << " must be > 0" << exit(FatalIOError);
+            }
             if (c.count(abs))
             {
                 FatalIOErrorInFunction(d)
@@ -336,11 +386,29 @@ void Foam::particleSuspension::buildSystem(const scalar nu)
                 << " (DEM sub-steps per collision time; fewer do not"
                 << " resolve a contact)" << exit(FatalIOError);
         }
-        opt.dt = dd->getOrDefault<scalar>("dt", 0);
-        opt.skin = dd->getOrDefault<scalar>("skin", 0);
-        opt.referenceSpeed = dd->getOrDefault<scalar>("referenceSpeed", 0);
-        opt.overlapTolerance =
-            dd->getOrDefault<scalar>("overlapTolerance", opt.overlapTolerance);
+        // checked here, not in libdem, so that the message names this
+        // dictionary (0 = automatic for dt, skin and referenceSpeed)
+        auto nonNegative = [dd](const word& key, const scalar def)
+        {
+            const scalar v = dd->getOrDefault<scalar>(key, def);
+            if (!(v >= 0))
+            {
+                FatalIOErrorInFunction(*dd)
+                    << "Entry '" << key << "' in " << dd->name() << " = " << v
+                    << " must be >= 0" << exit(FatalIOError);
+            }
+            return v;
+        };
+        opt.dt = nonNegative("dt", 0);
+        opt.skin = nonNegative("skin", 0);
+        opt.referenceSpeed = nonNegative("referenceSpeed", 0);
+        opt.overlapTolerance = nonNegative("overlapTolerance", opt.overlapTolerance);
+        if (!(opt.overlapTolerance > 0))
+        {
+            FatalIOErrorInFunction(*dd)
+                << "Entry 'overlapTolerance' in " << dd->name() << " = "
+                << opt.overlapTolerance << " must be > 0" << exit(FatalIOError);
+        }
     }
 
     // The DEM box is the mesh's box, periodic where the mesh is
@@ -466,9 +534,18 @@ void Foam::particleSuspension::buildSystem(const scalar nu)
     }
     catch (const std::exception& err)
     {
+        // libdem's "option dt = ... exceeds the collision time" is about
+        // the dem dictionary, not the particles
+        const std::string what(err.what());
+        if (what.compare(0, 7, "option ") == 0 && dict.found("dem"))
+        {
+            FatalIOErrorInFunction(dict.subDict("dem"))
+                << "Invalid DEM set-up in " << dict.subDict("dem").name()
+                << ": " << what.c_str() << exit(FatalIOError);
+        }
         FatalIOErrorInFunction(pDict)
             << "Invalid particle set-up in " << source.c_str() << ": "
-            << err.what() << exit(FatalIOError);
+            << what.c_str() << exit(FatalIOError);
     }
 
     Info<< "particleSuspension: " << rows.size() << " particles, "
