@@ -10,8 +10,8 @@ add_library(dem STATIC
     ParticleStore.cpp
     RigidGroup.cpp
     NeighbourList.cpp
-    contact/SubModelRegistry.cpp
-    ContactLaw.cpp
+    contact/SubModel.cpp
+    contact/ContactLaw.cpp
     ForceLoop.cpp
     Integrator.cpp
     ImplicitDamping.cpp

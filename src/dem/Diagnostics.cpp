@@ -107,4 +107,10 @@ void Diagnostics::endAdvance()
     for (auto& g : groupAvg_) g *= s;
 }
 
+void Diagnostics::setRecordedLubrication(std::size_t i, long j, const Vec3& flub, std::size_t& cursor)
+{
+    while (cursor < contacts_.size() && !(contacts_[cursor].i == i && contacts_[cursor].j == j)) ++cursor;
+    if (cursor < contacts_.size()) contacts_[cursor].flub = flub;
+}
+
 } // namespace dem

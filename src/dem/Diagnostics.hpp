@@ -38,6 +38,19 @@ struct GroupForces {
     Vec3 wall() const { return wallNormal + wallTangential + wallLubrication; }
     Vec3 total() const { return normal + tangential + lubrication + external + body + load + wall(); }
     void setZero() { *this = GroupForces(); }
+    // a particle-particle force on a member (sign -1: the member is the pair's second body)
+    void addPairForces(double sign, const Vec3& fn, const Vec3& ft, const Vec3& flub)
+    {
+        normal += sign * fn;
+        tangential += sign * ft;
+        lubrication += sign * flub;
+    }
+    void addWallForces(const Vec3& fn, const Vec3& ft, const Vec3& flub)
+    {
+        wallNormal += fn;
+        wallTangential += ft;
+        wallLubrication += flub;
+    }
     GroupForces& operator+=(const GroupForces& o);
     GroupForces& operator*=(double s);
 };
@@ -79,25 +92,44 @@ public:
     }
     int substepsLastAdvance() const { return nsub_; }
 
-    // ---- accumulation (used by System / ForceLoop)
+    // ---- accumulation (used by System / ForceLoop / ImplicitDamping)
     void resize(std::size_t ngroups);
     void beginAdvance();
     void beginSubstep(bool recordContacts);   // clears the instantaneous values
     void endSubstep();                        // adds them to the averages
     void endAdvance();                        // divides the averages by the sub-step count
     bool recording() const { return record_; }
+    std::size_t groupCount() const { return group_.size(); }
+    // the instantaneous sum of group g, to add a force to
+    GroupForces& groupSum(std::size_t g) { return group_[g]; }
+    // adds the expression e (r (x) f of one contact) to the instantaneous stress sum of kind k
+    // (k != Total); a template so that Eigen evaluates e in place, as the force loops always did
+    template <class Expr> void addStress(StressKind k, const Expr& e);
+    void addContact(const ContactRecord& c) { contacts_.push_back(c); }
+    // sets flub of the record of pair (i, j), searching from cursor on (the records and the
+    // implicitly lubricated pairs come in the same order); leaves cursor at the record
+    void setRecordedLubrication(std::size_t i, long j, const Vec3& flub, std::size_t& cursor);
+    void addCounts(const ContactCounts& c) { counts_ += c; }
 
+private:
     std::vector<ContactRecord> contacts_;
     StressSums stress_;
     ContactCounts counts_;
     std::vector<GroupForces> group_;
-
-private:
     StressSums stressAvg_;
     ContactCounts countsAvg_;
     std::vector<GroupForces> groupAvg_;
     int nsub_ = 0, acc_ = 0;
     bool record_ = false;
 };
+
+template <class Expr> void Diagnostics::addStress(StressKind k, const Expr& e)
+{
+    switch (k) {
+    case StressKind::Normal: stress_.normal.noalias() += e; break;
+    case StressKind::Tangential: stress_.tangential.noalias() += e; break;
+    default: stress_.lubrication.noalias() += e; break;
+    }
+}
 
 } // namespace dem

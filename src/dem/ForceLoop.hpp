@@ -2,7 +2,7 @@
 #pragma once
 
 #include "dem/ContactHistory.hpp"
-#include "dem/ContactLaw.hpp"
+#include "dem/contact/ContactLaw.hpp"
 #include "dem/Diagnostics.hpp"
 #include "dem/NeighbourList.hpp"
 #include "dem/ParticleStore.hpp"

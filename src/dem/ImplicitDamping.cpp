@@ -273,7 +273,6 @@ void ImplicitDamping::account(ParticleStore& P, std::vector<RigidGroup>& groups,
     bool rotating = false;
     for (const RigidGroup& G : groups) rotating = rotating || G.rotates;
     if (rotating) force_.assign(P.size(), Vec3::Zero());
-    std::vector<ContactRecord>& rec = diag.contacts_;
     const bool record = endOfSubstep && diag.recording();
     std::size_t r = 0;
     for (const LubricatedPair& p : pairs_) {
@@ -283,21 +282,18 @@ void ImplicitDamping::account(ParticleStore& P, std::vector<RigidGroup>& groups,
         P.fLub[p.i] += Fh;
         if (P.group[p.i] >= 0) {
             // wall lubrication of a group member is kept apart (GroupForces::wallLubrication)
-            GroupForces& G = diag.group_[static_cast<std::size_t>(P.group[p.i])];
+            GroupForces& G = diag.groupSum(static_cast<std::size_t>(P.group[p.i]));
             (p.j >= 0 ? G.lubrication : G.wallLubrication) += Fh;
         }
         if (p.j >= 0) {
             const std::size_t j = static_cast<std::size_t>(p.j);
             P.fLub[j] -= Fh;
-            if (P.group[j] >= 0) diag.group_[static_cast<std::size_t>(P.group[j])].lubrication -= Fh;
+            if (P.group[j] >= 0) diag.groupSum(static_cast<std::size_t>(P.group[j])).lubrication -= Fh;
             if (rotating) force_[j] -= F;
         }
         if (rotating) force_[p.i] += F;
-        if (stress) diag.stress_.lubrication.noalias() += p.branch * Fh.transpose();
-        if (record) {   // records and pairs are in the same order (collectPairs)
-            while (r < rec.size() && !(rec[r].i == p.i && rec[r].j == p.j)) ++r;
-            if (r < rec.size()) rec[r].flub = F;
-        }
+        if (stress) diag.addStress(StressKind::Lubrication, p.branch * Fh.transpose());
+        if (record) diag.setRecordedLubrication(p.i, p.j, F, r);   // records and pairs in the same order (collectPairs)
     }
     if (drag)
         for (std::size_t i = 0; i < P.size(); ++i) {
@@ -305,7 +301,7 @@ void ImplicitDamping::account(ParticleStore& P, std::vector<RigidGroup>& groups,
             const Vec3 Fd = -P.dragKt[i] * (P.v[i] - P.vRef[i]);
             P.fDrag[i] += tau * Fd;
             P.tDrag[i] += (-tau * P.dragKr[i]) * (P.w[i] - P.wRef[i]);
-            if (P.group[i] >= 0) diag.group_[static_cast<std::size_t>(P.group[i])].external += 0.5 * Fd;
+            if (P.group[i] >= 0) diag.groupSum(static_cast<std::size_t>(P.group[i])).external += 0.5 * Fd;
             if (rotating) force_[i] += Fd;
         }
     if (!rotating) return;

@@ -11,7 +11,7 @@
 // stiffness"; Hestenes & Stiefel 1952). The rotational drag Kr is a per-particle division.
 #pragma once
 
-#include "dem/ContactLaw.hpp"
+#include "dem/contact/ContactLaw.hpp"
 #include "dem/Diagnostics.hpp"
 #include "dem/NeighbourList.hpp"
 #include "dem/ParticleStore.hpp"

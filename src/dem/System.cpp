@@ -319,7 +319,7 @@ void System::evaluateForces(double h)
     collectLubricatedPairs();
     // per-group external / body / load parts (the contact parts come from the force loop)
     for (std::size_t g = 0; g < groups_.size(); ++g) {
-        GroupForces& G = diag_.group_[g];
+        GroupForces& G = diag_.groupSum(g);
         for (std::size_t m : groups_[g].members) {
             G.external += P_.fExt[m];
             G.body += P_.fBody[m];
@@ -330,7 +330,7 @@ void System::evaluateForces(double h)
 
 void System::collectLubricatedPairs()
 {
-    if (law_.implicitLubrication()) damping_.collectPairs(P_, nl_, walls_, law_.reynolds);
+    if (law_.implicitLubrication()) damping_.collectPairs(P_, nl_, walls_, *law_.subModel<ReynoldsLubrication>());
 }
 
 void System::applyImplicitDamping(double h, bool reuseMatrix, bool endOfSubstep)

@@ -4,7 +4,7 @@
 
 #include "dem/Box.hpp"
 #include "dem/ContactHistory.hpp"
-#include "dem/ContactLaw.hpp"
+#include "dem/contact/ContactLaw.hpp"
 #include "dem/Diagnostics.hpp"
 #include "dem/ImplicitDamping.hpp"
 #include "dem/NeighbourList.hpp"
@@ -26,7 +26,8 @@ struct SystemOptions {
     double overlapTolerance = 1e-3;   // allowed initial overlap / min(R_i, R_j)
     bool recordContacts = true;       // contact list at the last sub-step of advance()
     bool computeStress = true;        // stress sums every sub-step
-    bool genericForceLoop = false;    // bypass the specialised pair loops (same results; for cross-checks)
+    bool genericForceLoop = false;    // pair loop with the diagnostic branches compiled in even when
+                                      // nothing is recorded (same results; for cross-checks)
 };
 
 class System {

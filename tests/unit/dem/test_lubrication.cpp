@@ -71,10 +71,10 @@ TEST(Lubrication, ConstantBelowZetaMinAndZeroBeyondCutoff)
     spec_.lubrication = spec("reynolds", {{"etaF", 2.0}, {"cutoff", 1e-4}, {"zetaMin", 1e-6}});
     const dem::ContactLaw law(spec_);
     const double R = 1e-3, vn = -0.01;
-    const double fAtMin = law.reynolds.force(1e-6, R, vn);
+    const double fAtMin = law.subModel<dem::ReynoldsLubrication>()->force(1e-6, R, vn);
     EXPECT_NEAR(fAtMin, 6 * dem::pi * 2.0 * R * R * 0.01 / 1e-6, 1e-12 * std::abs(fAtMin));
     EXPECT_GT(fAtMin, 0.0);   // repulsive while approaching
-    EXPECT_EQ(law.reynolds.force(0.3e-6, R, vn), fAtMin);
-    EXPECT_EQ(law.reynolds.force(1.01e-4, R, vn), 0.0);
-    EXPECT_LT(law.reynolds.force(5e-5, R, -vn), 0.0);   // attractive while separating
+    EXPECT_EQ(law.subModel<dem::ReynoldsLubrication>()->force(0.3e-6, R, vn), fAtMin);
+    EXPECT_EQ(law.subModel<dem::ReynoldsLubrication>()->force(1.01e-4, R, vn), 0.0);
+    EXPECT_LT(law.subModel<dem::ReynoldsLubrication>()->force(5e-5, R, -vn), 0.0);   // attractive while separating
 }

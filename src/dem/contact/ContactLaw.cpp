@@ -1,0 +1,132 @@
+#include "dem/contact/ContactLaw.hpp"
+#include "dem/Errors.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <optional>
+#include <vector>
+
+namespace dem {
+
+namespace {
+
+template <class T> struct Tag { using type = T; };
+
+// The sub-model of the list named spec.name, read and validated by its make(); check(Tag<M>)
+// runs before make() (cross-category requirements). Throws InputError for an unknown name.
+template <class... Models, class Check>
+std::variant<Models...> build(SubModelList<Models...>, SubModelCategory c, const SubModelSpec& spec,
+                              LawContext& ctx, Check check)
+{
+    std::optional<std::variant<Models...>> built;
+    auto tryModel = [&](auto tag) {
+        using M = typename decltype(tag)::type;
+        if (built || spec.name != M::typeName) return;
+        check(tag);
+        built.emplace(std::in_place_type<M>, M::make(spec, ctx));
+    };
+    (tryModel(Tag<Models>{}), ...);
+    if (!built) {
+        std::vector<std::string> names{Models::typeName...};
+        std::sort(names.begin(), names.end());
+        std::string known;
+        for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+        inputError(std::string(toString(c)) + " sub-model name = '" + spec.name + "' is unknown (known: " + known + ")");
+    }
+    return std::move(*built);
+}
+
+} // namespace
+
+ContactLaw::ContactLaw(const ContactLawSpec& spec) : spec_(spec)
+{
+    LawContext ctx;
+    auto noCheck = [](auto) {};
+    normal_ = build(NormalModels{}, SubModelCategory::Normal, spec.normal, ctx, noCheck);
+    damping_ = build(DampingModels{}, SubModelCategory::Damping, spec.damping, ctx, [&](auto tag) {
+        using D = typename decltype(tag)::type;
+        std::visit([&](const auto& n) {
+            if constexpr (!D::template worksWith<std::decay_t<decltype(n)>>)
+                inputError(std::string("damping sub-model ") + D::typeName + " needs normal sub-model " +
+                           D::requiredNormal + ", not '" + spec.normal.name + "'");
+        }, normal_);
+    });
+    tangential_ = build(TangentialModels{}, SubModelCategory::Tangential, spec.tangential, ctx, noCheck);
+    lubrication_ = build(LubricationModels{}, SubModelCategory::Lubrication, spec.lubrication, ctx, noCheck);
+    std::visit([&](const auto& l) { l.resolveOptions(spec_.lubrication); }, lubrication_);
+    std::visit([](const auto& n, const auto& d) {
+        if constexpr (!std::decay_t<decltype(d)>::setsStiffness) n.requireStiffness();
+    }, normal_, damping_);
+    if (const auto* t = subModel<LinearHistoryTangential>()) {
+        tangKind = Tangential::LinearHistory;
+        tang = *t;
+    }
+}
+
+double ContactLaw::extraCutoff() const
+{
+    return std::visit([](const auto& l) { return l.extraCutoff(); }, lubrication_);
+}
+
+bool ContactLaw::implicitLubrication() const
+{
+    return std::visit([](const auto& l) { return l.implicit(); }, lubrication_);
+}
+
+unsigned ContactLaw::historyFields() const
+{
+    return std::visit([](const auto& n, const auto& d, const auto& t, const auto& l) {
+        return std::decay_t<decltype(n)>::history | std::decay_t<decltype(d)>::history |
+               std::decay_t<decltype(t)>::history | std::decay_t<decltype(l)>::history;
+    }, normal_, damping_, tangential_, lubrication_);
+}
+
+void ContactLaw::setGravity(double g)
+{
+    std::visit([g](auto& d) { d.setGravity(g); }, damping_);
+}
+
+double ContactLaw::collisionTime(double meff, double Reff, bool wall, double u) const
+{
+    return std::visit([&](const auto& n, const auto& d) { return d.collisionTime(n, meff, Reff, wall, u); },
+                      normal_, damping_);
+}
+
+bool ContactLaw::needsReferenceSpeed() const
+{
+    return std::visit([](const auto& n, const auto& d) {
+        return std::decay_t<decltype(d)>::template collisionTimeNeedsSpeed<std::decay_t<decltype(n)>>;
+    }, normal_, damping_);
+}
+
+double ContactLaw::slipTestFriction() const
+{
+    return std::visit([](const auto& t) { return t.slipTestFriction(); }, tangential_);
+}
+
+std::string ContactLaw::describe() const
+{
+    std::string s;
+    auto one = [&](const char* cat, const SubModelSpec& m) {
+        s += std::string(s.empty() ? "" : " ") + cat + "=" + m.name + "(";
+        bool firstItem = true;
+        char buf[64];
+        for (const auto& kv : m.coeffs) {
+            std::snprintf(buf, sizeof buf, "%a", kv.second);
+            s += (firstItem ? "" : ",") + kv.first + "=" + buf;
+            firstItem = false;
+        }
+        for (const auto& kv : m.options) {
+            s += (firstItem ? "" : ",") + kv.first + "=" + kv.second;
+            firstItem = false;
+        }
+        s += ")";
+    };
+    one("normal", spec_.normal);
+    one("damping", spec_.damping);
+    one("tangential", spec_.tangential);
+    one("lubrication", spec_.lubrication);
+    return s;
+}
+
+} // namespace dem
