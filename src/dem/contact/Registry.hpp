@@ -5,6 +5,7 @@
 
 #include "dem/contact/BiegertAdaptiveDamping.hpp"
 #include "dem/contact/HertzNormal.hpp"
+#include "dem/contact/LinearDamping.hpp"
 #include "dem/contact/LinearHistoryTangential.hpp"
 #include "dem/contact/LinearNormal.hpp"
 #include "dem/contact/NoneModels.hpp"
@@ -20,7 +21,7 @@ template <class... Models> struct SubModelList {
 };
 
 using NormalModels = SubModelList<HertzNormal, LinearNormal>;
-using DampingModels = SubModelList<NoDamping, ViscoelasticHertzDamping, BiegertAdaptiveDamping>;
+using DampingModels = SubModelList<NoDamping, ViscoelasticHertzDamping, BiegertAdaptiveDamping, LinearDamping>;
 using TangentialModels = SubModelList<NoTangential, LinearHistoryTangential>;
 using LubricationModels = SubModelList<NoLubrication, ReynoldsLubrication>;
 

@@ -16,6 +16,7 @@ set(DEM_UNIT_TESTS
     test_input_errors
     test_viscoelastic_liggghts
     test_contact_split
+    test_linear_damping
 )
 foreach(t IN LISTS DEM_UNIT_TESTS)
     add_executable(dem_${t} ${t}.cpp)
