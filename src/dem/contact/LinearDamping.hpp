@@ -36,7 +36,7 @@ struct LinearDamping : DampingModelBase {
         r.checkRestitution("e", d.e);
         const double L = -std::log(d.e);
         d.logInvE2 = L * L;
-        d.coeff = 2.0 * L / std::sqrt(pi * pi + d.logInvE2);
+        d.coeff = 2.0 * restitutionDampingRatio(d.e);   // 2 L / sqrt(pi^2 + L^2)
         return d;
     }
     DEM_ALWAYS_INLINE double coefficient(double meff, double kLocal, const ContactState&) const

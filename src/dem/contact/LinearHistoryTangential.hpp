@@ -163,8 +163,7 @@ inline LinearHistoryTangential LinearHistoryTangential::make(const SubModelSpec&
         r.checkPoisson("nu", t.nu);
         t.kappa = 2.0 * (1.0 - t.nu) / (2.0 - t.nu);               // B17 eq. 16
         t.ktPerMass = t.kappa * pi * pi / (t.Tc * t.Tc);           // k_t = kappa m* pi^2/T_c^2
-        const double le = std::log(t.e);
-        t.dampFactor = 2.0 * (-le) / std::sqrt(pi * pi + le * le); // B17 eq. 17
+        t.dampFactor = 2.0 * restitutionDampingRatio(t.e);         // B17 eq. 17
     } else if (mode == "mindlin") {
         t.stiffness = Stiffness::Mindlin;
         if (!(ctx.shearModulusPP > 0.0))
@@ -173,8 +172,7 @@ inline LinearHistoryTangential LinearHistoryTangential::make(const SubModelSpec&
         t.GstarPW = ctx.shearModulusPW;
         t.e = r.has("e") ? r.require("e") : (ctx.tangentialRule == "mindlin" ? ctx.tangentialE : 1.0);
         r.checkRestitution("e", t.e);
-        const double le = std::log(t.e);
-        t.betaAbs = std::abs(le / std::sqrt(le * le + pi * pi));   // LIGGGHTS normal_model_hertz.h
+        t.betaAbs = restitutionDampingRatio(t.e);                  // LIGGGHTS normal_model_hertz.h
     } else if (mode == "constant") {
         t.stiffness = Stiffness::Constant;
         t.kt = r.require("kt");

@@ -13,6 +13,7 @@
 #include "dem/contact/PairKinematics.hpp"
 #include "dem/contact/SubModelSpec.hpp"
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,15 @@ private:
     const SubModelSpec& spec_;
     SubModelCategory cat_;
 };
+
+// |beta| = -ln e / sqrt(ln^2 e + pi^2), the damping ratio gamma/omega_0 of a linear
+// spring-dashpot that rebounds with restitution e (LinearDamping.hpp; LIGGGHTS
+// normal_model_hertz.h's beta; B17 eq. 17's d_t / (2 sqrt(m* k_t)))
+inline double restitutionDampingRatio(double e)
+{
+    const double le = std::log(e);
+    return std::abs(le / std::sqrt(le * le + pi * pi));
+}
 
 // What the sub-models built so far offer the later ones (built in the order normal, damping,
 // tangential, lubrication). A sub-model writes its part in make(); nobody reads another's struct.

@@ -28,9 +28,8 @@ struct ViscoelasticHertzDamping : DampingModelBase {
         ViscoelasticHertzDamping d;
         d.e = r.require("e");
         r.checkRestitution("e", d.e);
-        const double le = std::log(d.e);
-        const double beta = le / std::sqrt(le * le + pi * pi);   // LIGGGHTS normal_model_hertz.h
-        d.coeff = std::sqrt(5.0) * std::abs(beta);                // 2 sqrt(5/6) |beta| sqrt(S_n m*), S_n = 3/2 K sqrt(delta)
+        // 2 sqrt(5/6) |beta| sqrt(S_n m*), S_n = 3/2 K sqrt(delta)
+        d.coeff = std::sqrt(5.0) * restitutionDampingRatio(d.e);
         // LIGGGHTS' tangential history spring goes with this damping: Mindlin, same e
         ctx.tangentialRule = "mindlin";
         ctx.tangentialE = d.e;
