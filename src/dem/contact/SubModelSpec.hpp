@@ -6,7 +6,7 @@
 
 namespace dem {
 
-// One sub-model, selected by name (see SubModelRegistry) with its coefficients (SI units)
+// One sub-model, selected by name (the typeName of a sub-model in Registry.hpp) with its coefficients (SI units)
 // and string options.
 struct SubModelSpec {
     std::string name;
