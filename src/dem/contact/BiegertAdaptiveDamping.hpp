@@ -14,17 +14,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <type_traits>
 
 namespace dem {
 
-struct BiegertAdaptiveDamping : DampingModelBase {
+struct BiegertAdaptiveDamping : DampingModelFor<HertzNormal> {
     static constexpr const char* typeName = "biegertAdaptive";
     static constexpr unsigned history = HistNormalCoefficients;
     static constexpr bool setsStiffness = true;
     static constexpr bool needsPairDensity = true;
-    template <class Normal> static constexpr bool worksWith = std::is_same_v<Normal, HertzNormal>;
-    static constexpr const char* requiredNormal = HertzNormal::typeName;
     template <class Normal> static constexpr bool collisionTimeNeedsSpeed = false;   // T_c is an input
     static constexpr double A = 0.716, B = 0.830, C = 0.744, alpha = 1.111, tau0 = HertzNormal::durationFactor;
     double Tc = 0.0;        // collision time [s]

@@ -16,14 +16,11 @@
 #include "dem/contact/LinearNormal.hpp"
 
 #include <cmath>
-#include <type_traits>
 
 namespace dem {
 
-struct LinearDamping : DampingModelBase {
+struct LinearDamping : DampingModelFor<LinearNormal> {
     static constexpr const char* typeName = "linear";
-    template <class Normal> static constexpr bool worksWith = std::is_same_v<Normal, LinearNormal>;
-    static constexpr const char* requiredNormal = LinearNormal::typeName;
     double e = 1.0;
     double logInvE2 = 0.0;   // L^2 = ln^2(1/e)
     double coeff = 0.0;      // 2 L / sqrt(pi^2 + L^2): c = coeff sqrt(m* k_n)

@@ -15,6 +15,7 @@
 
 #include <cmath>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace dem {
@@ -96,6 +97,12 @@ struct DampingModelBase {
     {
         return normal.collisionTime(meff, Reff, wall, u);
     }
+};
+
+// base of a damping defined for one normal sub-model only (e.g. viscoelasticHertz: hertz)
+template <class RequiredNormal> struct DampingModelFor : DampingModelBase {
+    template <class Normal> static constexpr bool worksWith = std::is_same_v<Normal, RequiredNormal>;
+    static constexpr const char* requiredNormal = RequiredNormal::typeName;
 };
 
 struct TangentialModelBase {

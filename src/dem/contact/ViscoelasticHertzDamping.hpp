@@ -11,14 +11,11 @@
 #include "dem/contact/HertzNormal.hpp"
 
 #include <cmath>
-#include <type_traits>
 
 namespace dem {
 
-struct ViscoelasticHertzDamping : DampingModelBase {
+struct ViscoelasticHertzDamping : DampingModelFor<HertzNormal> {
     static constexpr const char* typeName = "viscoelasticHertz";
-    template <class Normal> static constexpr bool worksWith = std::is_same_v<Normal, HertzNormal>;
-    static constexpr const char* requiredNormal = HertzNormal::typeName;
     double e = 1.0;       // coefficient of restitution
     double coeff = 0.0;   // sqrt(5) |beta|
 

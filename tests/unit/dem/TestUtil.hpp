@@ -39,6 +39,17 @@ struct CollisionSetup {
     long fixedSteps = 0;             // > 0: run exactly this many steps (measure at the end)
 };
 
+// m* and R* of the two bodies of collide() (wall: the sphere's own mass and radius)
+struct PairProperties {
+    double meff, Reff;
+};
+inline PairProperties pairProperties(bool wall, double R1, double R2, double rho)
+{
+    const double m1 = rho * 4.0 / 3.0 * dem::pi * R1 * R1 * R1;
+    const double m2 = rho * 4.0 / 3.0 * dem::pi * R2 * R2 * R2;
+    return {wall ? m1 : m1 * m2 / (m1 + m2), wall ? R1 : R1 * R2 / (R1 + R2)};
+}
+
 // Runs a head-on or oblique collision without gravity, one sub-step per advance().
 inline CollisionResult collide(const dem::ContactLawSpec& law, const CollisionSetup& c)
 {

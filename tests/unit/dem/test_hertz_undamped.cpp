@@ -17,10 +17,8 @@ void run(bool wall, double u, double R1, double R2)
     dem::ContactLawSpec law;
     law.normal = spec("hertz", {{"E", E}, {"nu", nu}});
     const double Estar = E / (2.0 * (1.0 - nu * nu));   // same material on both sides (and the wall)
-    const double m1 = rho * 4.0 / 3.0 * dem::pi * R1 * R1 * R1;
-    const double m2 = rho * 4.0 / 3.0 * dem::pi * R2 * R2 * R2;
-    const double meff = wall ? m1 : m1 * m2 / (m1 + m2);
-    const double Reff = wall ? R1 : R1 * R2 / (R1 + R2);
+    const PairProperties pair = pairProperties(wall, R1, R2, rho);
+    const double meff = pair.meff, Reff = pair.Reff;
     const double tcTheory = 2.87 * std::pow(meff * meff / (Reff * Estar * Estar * u), 0.2);
     CollisionSetup c;
     c.wall = wall;

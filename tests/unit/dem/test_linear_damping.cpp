@@ -22,10 +22,8 @@ void run(bool wall, double e, double R1, double R2)
     dem::ContactLawSpec law;
     law.normal = spec("linear", {{"kn", kn}});
     law.damping = spec("linear", {{"e", e}});
-    const double m1 = rho * 4.0 / 3.0 * dem::pi * R1 * R1 * R1;
-    const double m2 = rho * 4.0 / 3.0 * dem::pi * R2 * R2 * R2;
-    const double meff = wall ? m1 : m1 * m2 / (m1 + m2);
-    const double Reff = wall ? R1 : R1 * R2 / (R1 + R2);
+    const PairProperties pair = pairProperties(wall, R1, R2, rho);
+    const double meff = pair.meff, Reff = pair.Reff;
     const double L = std::log(1.0 / e);
     const double tcSet = std::sqrt(meff * (dem::pi * dem::pi + L * L) / kn);
     // the law's own collision time is the one the damping was set from
