@@ -484,6 +484,7 @@ void Foam::immersedBoundary::couplingCoefficients(const fvVectorMatrix& UEqn)
     const cellList& cells = mesh_.cells();
     const label nInternal = mesh_.nInternalFaces();
     const scalar rDeltaT = 1/mesh_.time().deltaTValue();
+    const scalar lambda = viscousScreeningNumber();
 
     // Particle p's cover entry per cell (-1: not covered by p)
     labelList coverOf(mesh_.nCells(), -1);
@@ -544,7 +545,7 @@ void Foam::immersedBoundary::couplingCoefficients(const fvVectorMatrix& UEqn)
         // starting slope of the coupling iterations, which take the secant
         // of the loads between passes (semiImplicitCoupling).
         const vector ev(eigenValues(symm(Kr)));
-        const vector Ksphere(sphereResistance(particles_[p].radius));
+        const vector Ksphere(sphereResistance(particles_[p].radius, lambda));
         couplingCoeffs_[p] = vector
         (
             min(max(Kt, scalar(0)), Ksphere.x()),
@@ -555,7 +556,28 @@ void Foam::immersedBoundary::couplingCoefficients(const fvVectorMatrix& UEqn)
 }
 
 
-Foam::vector Foam::immersedBoundary::sphereResistance(const scalar R) const
+Foam::scalar Foam::immersedBoundary::viscousScreeningNumber() const
+{
+    // lambda = sqrt(c/(nu dt)), c the ddt scheme's coefficient of u^{n+1}
+    // (Euler 1, backward 3/2; other schemes: c = 1, only a starting slope,
+    // see couplingCoefficients); once per step, not per particle
+    const ITstream& ddt = mesh_.ddtScheme("ddt(U)");
+    const bool backward =
+        ddt.size() && ddt[0].isWord() && ddt[0].wordToken() == "backward";
+    scalar c = 1;
+    if (backward && mesh_.time().timeIndex() > 1)
+    {
+        c = 1.5;
+    }
+    return Foam::sqrt(c/(nu_*mesh_.time().deltaTValue()));
+}
+
+
+Foam::vector Foam::immersedBoundary::sphereResistance
+(
+    const scalar R,
+    const scalar lambda
+) const
 {
     // One implicit step of the unsteady Stokes equations, (c/dt) u - nu
     // lap u + grad p = 0 with u = U (+ w x r) on the sphere, is the
@@ -567,16 +589,7 @@ Foam::vector Foam::immersedBoundary::sphereResistance(const scalar R) const
     // lambda^2 term of K_t is the added mass m_f/(2 dt)); per unit density
     // here. Periodic images and neighbours raise the true value: the
     // coupling iterations correct it.
-    // (other schemes: c = 1; only a starting slope, see above)
-    const ITstream& ddt = mesh_.ddtScheme("ddt(U)");
-    const bool backward =
-        ddt.size() && ddt[0].isWord() && ddt[0].wordToken() == "backward";
-    scalar c = 1;
-    if (backward && mesh_.time().timeIndex() > 1)
-    {
-        c = 1.5;
-    }
-    const scalar lambdaR = R*Foam::sqrt(c/(nu_*mesh_.time().deltaTValue()));
+    const scalar lambdaR = lambda*R;
     const scalar Kt =
         6*constant::mathematical::pi*nu_*R
        *(1 + lambdaR + sqr(lambdaR)/9);

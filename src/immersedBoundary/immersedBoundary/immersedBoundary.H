@@ -246,9 +246,12 @@ private:
         //  density, this rank's cells) for the momentum matrix UEqn
         void couplingCoefficients(const fvVectorMatrix& UEqn);
 
+        //- lambda = sqrt(c/(nu dt)) of one implicit step of ddt(U)
+        scalar viscousScreeningNumber() const;
+
         //- One-step resistance of an isolated sphere of radius R per unit
-        //  density, (K_t, K_r, 0)/rho_f, for the time scheme of ddt(U)
-        vector sphereResistance(const scalar R) const;
+        //  density, (K_t, K_r, 0)/rho_f, for lambda of viscousScreeningNumber
+        vector sphereResistance(const scalar R, const scalar lambda) const;
 
         //- Rigid-body target velocity of the covered cells from particles_
         void setTargetField();

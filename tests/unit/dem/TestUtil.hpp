@@ -39,6 +39,19 @@ struct CollisionSetup {
     long fixedSteps = 0;             // > 0: run exactly this many steps (measure at the end)
 };
 
+// A head-on collision at normal speed vn (the set-up most collision tests share)
+inline CollisionSetup headOn(bool wall, double vn, double R1, double R2, double rho, double dt)
+{
+    CollisionSetup c;
+    c.wall = wall;
+    c.vn = vn;
+    c.R1 = R1;
+    c.R2 = R2;
+    c.rho = rho;
+    c.dt = dt;
+    return c;
+}
+
 // m* and R* of the two bodies of collide() (wall: the sphere's own mass and radius)
 struct PairProperties {
     double meff, Reff;

@@ -20,13 +20,7 @@ void run(bool wall, double u, double R1, double R2)
     const PairProperties pair = pairProperties(wall, R1, R2, rho);
     const double meff = pair.meff, Reff = pair.Reff;
     const double tcTheory = 2.87 * std::pow(meff * meff / (Reff * Estar * Estar * u), 0.2);
-    CollisionSetup c;
-    c.wall = wall;
-    c.vn = u;
-    c.R1 = R1;
-    c.R2 = R2;
-    c.rho = rho;
-    c.dt = tcTheory / 2000.0;
+    const CollisionSetup c = headOn(wall, u, R1, R2, rho, tcTheory / 2000.0);
     const CollisionResult r = collide(law, c);
     std::printf("[ hertz ] %s u=%g R=(%g,%g): KE after/before - 1 = %.2e, tc/theory - 1 = %+.4f %%, e = %.9f\n",
                 wall ? "pw" : "pp", u, R1, R2, r.keRatio - 1.0, 100 * (r.tc / tcTheory - 1), r.e);

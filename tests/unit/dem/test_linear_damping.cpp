@@ -30,13 +30,7 @@ void run(bool wall, double e, double R1, double R2)
     const dem::ContactLaw built(law);
     EXPECT_NEAR(built.collisionTime(meff, Reff, wall, u) / tcSet, 1.0, 1e-14);
     EXPECT_FALSE(built.needsReferenceSpeed());
-    CollisionSetup c;
-    c.wall = wall;
-    c.vn = u;
-    c.R1 = R1;
-    c.R2 = R2;
-    c.rho = rho;
-    c.dt = tcSet / 4000.0;
+    const CollisionSetup c = headOn(wall, u, R1, R2, rho, tcSet / 4000.0);
     const CollisionResult r = collide(law, c);
     std::printf("[ linear ] %s e=%g R=(%g,%g): e measured %.6f, T_c/set - 1 = %+.2e\n", wall ? "pw" : "pp", e, R1,
                 R2, r.e, r.tc / tcSet - 1.0);
