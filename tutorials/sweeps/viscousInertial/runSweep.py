@@ -20,10 +20,12 @@ usage: runSweep.py [-quick] [-parallel N] [-strain S] [-dry-run]
 """
 import argparse
 import math
+import re
 import os
 import shutil
 import subprocess
 import sys
+import time
 
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.environ.get("SUSPENSIONFOAM_DIR") or sys.exit("source etc/bashrc first")
@@ -31,9 +33,7 @@ template = os.path.join(root, "tutorials", "shearCell")
 
 WATER = 1e-3                       # [Pa s]
 RHO, D = 1000.0, 1e-3              # particle density and diameter (template)
-INERTIAL = 0.1                     # I of a point: P = rho_p (gammaDot d / I)^2, so that
-                                   # K_phi = J + 0.1 I^2 = I^2 (1/St + 0.1)
-K_MAX = 0.1                        # ... but at most K_MAX (I lowered at low St)
+ALPHA_PHI = 0.1                    # the seed's alpha_phi: K_phi = J + 0.1 I^2 = I^2 (1/St + 0.1)
 # seed Table I: mu_f -> (phi_c, a_phi) of phi = phi_c (1 - a_phi K_phi^1/2); each point's cell
 # must be able to dilate below that phi (PHI_MARGIN under it): shearCellSetup checks it
 # (phiMin), and the point's Ly is raised where the template's reservoir is too short
@@ -46,12 +46,30 @@ PHI_MARGIN = 0.02
 # at the viscous points the drained dilation is Darcy-limited (the fluid must flow in through
 # the porous plates, in a time ~ eta_f L^2/(k P), k the packing's permeability), and a start
 # at the seed's phi 0.48 left the cell dilating, with P_bottom 1.5-1.8 P from the fluid drawn
-# in, for all of 15 strain units. Elsewhere the seed's law is used.
+# in, for all of 15 strain units. Where not measured (mu_f 0.5, 0.8) the seed's law scaled by
+# the measured/seed ratio of phi_c at mu_f = 0.15 is the start.
 SOLVER_LAW = {0.15: (0.548, 0.60)}
-# eta_f / water -> Stokes numbers covering St 0.01-300 (seed paper)
-FULL = {10: (3, 10, 30, 100, 300), 100: (0.3, 1, 3, 10, 30), 1000: (0.01, 0.03, 0.1, 0.3, 1, 3)}
-FRICTION = (0.15, 0.5, 0.8)
-QUICK = [(10, 10, 0.15), (10, 30, 0.15), (10, 100, 0.15), (10, 300, 0.15)]
+# The matrix (issue 10): at each viscosity eta_f / water four shear rates (St) with the
+# imposed P chosen for K_phi = 0.003, 0.01, 0.03, 0.065, the seed's dense range; the three
+# viscosities overlap in K at St two decades apart, which is what tests the collapse. Named
+# points of the seed: K = 0.065 at St 0.65 (eta_f 1000) and St 206.5 (eta_f 10), Fig. 3;
+# St 0.0125, 20 and 120, Fig. 5. Rows: (eta_f / water, St, K_phi).
+K_LEVELS = (0.003, 0.01, 0.03, 0.065)
+STOKES = {1000: (0.0125, 0.05, 0.2, 0.65), 100: (0.5, 2, 5, 10), 10: (20, 60, 120, 206.5)}
+REFERENCE_FRICTION = 0.15
+# mu_f 0.5 and 0.8 on a subset: two K at the two outer viscosities (pairs at equal K, St
+# 1200 and 320 times apart), enough for phi_c, a_phi and a collapse alpha per friction
+FRICTION_SUBSET = [(1000, 0.05, 0.01), (1000, 0.65, 0.065), (10, 60, 0.01), (10, 206.5, 0.065)]
+FRICTION = (0.5, 0.8)
+# -quick: four cheap points at eta_f 10 x water, I = 0.1 (K_phi = 0.01 (1/St + 0.1))
+QUICK = [(10, st, 0.01 * (1 / st + 0.1), 0.15) for st in (10, 30, 100, 300)]
+
+
+def full_matrix():
+    """Every point of the sweep, (eta_f / water, St, K_phi, mu_f); mu_f = 0.15 first."""
+    points = [(e, st, k, REFERENCE_FRICTION) for e, sts in STOKES.items() for st, k in zip(sts, K_LEVELS)]
+    points += [(e, st, k, m) for m in FRICTION for e, st, k in FRICTION_SUBSET]
+    return points
 
 
 def foam_set(case, entry, value, path):
@@ -59,17 +77,18 @@ def foam_set(case, entry, value, path):
                    cwd=case, check=True, stdout=subprocess.DEVNULL)
 
 
-def point_setup(eta_ratio, st, mu_f, strain):
+def point_setup(eta_ratio, st, k_phi, strain):
+    """eta_f, gammaDot, P, deltaT and steps of a point: gammaDot from St, the inertial number
+    from K_phi = I^2 (1/St + alpha_phi) and P = rho_p (gammaDot d / I)^2."""
     eta = eta_ratio * WATER
     gamma_dot = st * eta / (RHO * D * D)
-    inertial = min(INERTIAL, math.sqrt(K_MAX / (1 / st + 0.1)))
+    inertial = math.sqrt(k_phi / (1 / st + ALPHA_PHI))
     pressure = RHO * (gamma_dot * D / inertial) ** 2
-    k_phi = inertial ** 2 * (1 / st + 0.1)
     h = D / 6                               # cellsPerD of the template
     gap = 4.6 * D                           # typical steady gap of the template
     dt = 0.45 * h / (gamma_dot * gap)
     steps = int(math.ceil(strain / (gamma_dot * dt)))
-    return eta, gamma_dot, pressure, dt, steps, k_phi
+    return eta, gamma_dot, pressure, dt, steps
 
 
 def planned_phi(mu_f, k_phi, law=None):
@@ -80,8 +99,11 @@ def planned_phi(mu_f, k_phi, law=None):
 
 def starting_phi(mu_f, k_phi):
     """The phi a point's packing starts at: this solver's law where measured (SOLVER_LAW),
-    the seed's elsewhere."""
-    return planned_phi(mu_f, k_phi, SOLVER_LAW if mu_f in SOLVER_LAW else None)
+    elsewhere the seed's scaled by the measured/seed phi_c at the reference friction."""
+    if mu_f in SOLVER_LAW:
+        return planned_phi(mu_f, k_phi, SOLVER_LAW)
+    ratio = SOLVER_LAW[REFERENCE_FRICTION][0] / TABLE_I[REFERENCE_FRICTION][0]
+    return ratio * planned_phi(mu_f, k_phi)
 
 
 def dict_value(case, key, default=None, path="system/shearCellDict"):
@@ -173,9 +195,9 @@ def contact_time(pressure, gamma_dot, e_dry=0.97):
     return min(1e-2 / gamma_dot, tc_overlap), u_crit
 
 
-def make_case(case, eta_ratio, st, mu_f, strain):
+def make_case(case, eta_ratio, st, k_phi, mu_f, strain):
     """cases/<name>: a copy of the template set up for one point (not run)."""
-    eta, gamma_dot, pressure, dt, steps, k_phi = point_setup(eta_ratio, st, mu_f, strain)
+    eta, gamma_dot, pressure, dt, steps = point_setup(eta_ratio, st, k_phi, strain)
     phi_law = planned_phi(mu_f, k_phi)
     phi_planned = starting_phi(mu_f, k_phi)
     shutil.copytree(template, case, ignore=shutil.ignore_patterns("log.*", "processor*", "postProcessing"))
@@ -203,45 +225,153 @@ def make_case(case, eta_ratio, st, mu_f, strain):
     return phi_start
 
 
+def case_name(eta_ratio, st, mu_f):
+    return f"eta{eta_ratio:g}_St{st:g}_mu{mu_f:g}"
+
+
+def is_finished(case):
+    return os.path.isfile(os.path.join(case, "postProcessing", "rheology", "summary.json"))
+
+
+def latest_logged_time(case):
+    """The last 'Time = ' of the point's solver log (0 where there is none yet)."""
+    log = os.path.join(case, "log.suspensionFoam")
+    try:
+        with open(log, "rb") as f:
+            f.seek(0, os.SEEK_END)
+            f.seek(max(0, f.tell() - 65536))
+            tail = f.read().decode("utf-8", "replace")
+    except OSError:
+        return 0.0
+    times = re.findall(r"^Time = ([0-9.eE+-]+)", tail, re.M)
+    return float(times[-1]) if times else 0.0
+
+
+def hms(seconds):
+    m = int(round(seconds / 60))
+    return f"{m // 60} h {m % 60:02d} min" if m >= 60 else f"{m} min"
+
+
+class Point:
+    """One point of the matrix, its case directory and, while it runs, its process."""
+
+    def __init__(self, cases, eta_ratio, st, k_phi, mu_f, strain):
+        self.key = (eta_ratio, st, k_phi, mu_f)
+        self.name = case_name(eta_ratio, st, mu_f)
+        self.case = os.path.join(cases, self.name)
+        self.eta, self.gamma_dot, self.pressure, self.dt, self.steps = point_setup(eta_ratio, st, k_phi, strain)
+        self.end_time = self.steps * self.dt
+        self.process = None
+
+    def describe(self, strain):
+        eta_ratio, st, k_phi, mu_f = self.key
+        return (f"{self.name}: eta_f = {self.eta:g} Pa s, gammaDot = {self.gamma_dot:g} 1/s, "
+                f"P = {self.pressure:.4g} Pa, dt = {self.dt:.3g} s, {self.steps} steps for {strain:g} "
+                f"strain units; K_phi = {k_phi:.3g}, phi of the seed's law {planned_phi(mu_f, k_phi):.3f}")
+
+    def start(self, strain, ranks):
+        """Sets the case up (or prepares its resumption) and starts its Allrun in the
+        background, output to log.Allrun."""
+        if not os.path.isdir(self.case):
+            # built under a temporary name: a set-up that fails leaves no half case to 'resume'
+            partial = self.case + ".setup"
+            shutil.rmtree(partial, ignore_errors=True)
+            make_case(partial, *self.key, strain)
+            os.rename(partial, self.case)
+        else:
+            print(f"    {self.name}: resuming from the latest time")
+            log = os.path.join(self.case, "log.suspensionFoam")
+            if os.path.exists(log):
+                os.replace(log, log + ".previous")
+        cmd = ["./Allrun"] + (["-parallel", str(ranks)] if ranks > 1 else [])
+        self.log = open(os.path.join(self.case, "log.Allrun"), "a")
+        self.process = subprocess.Popen(cmd, cwd=self.case, stdout=self.log, stderr=subprocess.STDOUT)
+        self.wall_start = time.time()
+        self.baseline = None                # (logged time, wall time) first seen
+
+    def remaining_steps(self):
+        t = latest_logged_time(self.case) if self.process else 0.0
+        return max(0.0, (self.end_time - t) / self.dt)
+
+    def seconds_per_step(self):
+        """Wall seconds per fluid step of this run so far (None before the first steps)."""
+        t, now = latest_logged_time(self.case), time.time()
+        if self.baseline is None:
+            if t > 0:
+                self.baseline = (t, now)
+            return None
+        done = (t - self.baseline[0]) / self.dt
+        return (now - self.baseline[1]) / done if done >= 5 else None
+
+
+def run_matrix(points, args):
+    """Runs the unfinished points, args.jobs at a time, with a progress line every minute."""
+    pending = [p for p in points if not is_finished(p.case)]
+    for p in points:
+        if is_finished(p.case):
+            print(f"    {p.name}: finished, skipped")
+    running, failed, rates = [], [], []
+    guess = 1.5 * args.parallel ** -0.8            # s per step of the template cell, 1 rank, 2 jobs
+    last_report = 0.0
+    while pending or running:
+        while pending and len(running) < args.jobs:
+            p = pending.pop(0)
+            print(p.describe(args.strain), flush=True)
+            try:
+                p.start(args.strain, args.parallel)
+            except subprocess.CalledProcessError as e:
+                failed.append(p.name)
+                print(f"    FAILED to set up {p.name}: {e}", file=sys.stderr)
+                continue
+            running.append(p)
+        time.sleep(5)
+        for p in [p for p in running if p.process.poll() is not None]:
+            running.remove(p)
+            p.log.close()
+            rate = p.seconds_per_step()
+            if rate:
+                rates.append(rate)
+            ok = p.process.returncode == 0 and is_finished(p.case)
+            print(f"    {p.name}: {'finished' if ok else 'FAILED'} after {hms(time.time() - p.wall_start)}"
+                  + ("" if ok else f" (exit {p.process.returncode}; see {p.case}/log.*)"), flush=True)
+            if not ok:
+                failed.append(p.name)
+        if time.time() - last_report >= 60 or not (pending or running):
+            last_report = time.time()
+            live = [r for r in (p.seconds_per_step() for p in running) if r]
+            rate = sum(rates + live) / len(rates + live) if rates + live else guess
+            left = sum(p.remaining_steps() for p in running) + sum(p.steps for p in pending)
+            done = sum(is_finished(p.case) for p in points)
+            status = ", ".join(f"{p.name} {100 * (1 - p.remaining_steps() / p.steps):.0f} %" for p in running)
+            print(f"[{time.strftime('%H:%M')}] {done}/{len(points)} finished; running: {status or '-'}; "
+                  f"about {hms(left * rate / max(1, args.jobs))} left ({rate:.2f} s per step)", flush=True)
+    return failed
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("-quick", action="store_true", help="four cheap points (St 10-300, mu_f 0.15)")
-    ap.add_argument("-parallel", type=int, default=1, metavar="N")
-    ap.add_argument("-strain", type=float, default=15.0, help="strain units per point (15)")
+    ap.add_argument("-parallel", type=int, default=1, metavar="N", help="ranks per point (1)")
+    ap.add_argument("-jobs", type=int, default=None, metavar="J",
+                    help="points at a time (default: cores / ranks per point)")
+    ap.add_argument("-strain", type=float, default=12.0, help="strain units per point (12)")
     ap.add_argument("-dry-run", action="store_true", help="list the points and their cost only")
     args = ap.parse_args()
+    if args.jobs is None:
+        args.jobs = max(1, (os.cpu_count() or 1) // args.parallel)
 
-    points = QUICK if args.quick else [(e, s, m) for m in FRICTION for e, sts in FULL.items() for s in sts]
     cases = os.path.join(here, "cases")
-    os.makedirs(cases, exist_ok=True)
-    failed = []
-    for eta_ratio, st, mu_f in points:
-        eta, gamma_dot, pressure, dt, steps, k_phi = point_setup(eta_ratio, st, mu_f, args.strain)
-        phi_law = planned_phi(mu_f, k_phi)
-        name = f"eta{eta_ratio:g}_St{st:g}_mu{mu_f:g}"
-        case = os.path.join(cases, name)
-        print(f"{name}: eta_f = {eta:g} Pa s, gammaDot = {gamma_dot:g} 1/s, P = {pressure:.4g} Pa, dt = {dt:.3g} s, "
-              f"{steps} steps for {args.strain:g} strain units; K_phi = {k_phi:.3g}, "
-              f"phi of the seed's law {phi_law:.3f}", flush=True)
-        if args.dry_run:
-            continue
-        if os.path.isfile(os.path.join(case, "postProcessing", "rheology", "summary.json")):
-            print("    finished: skipped")
-            continue
-        if not os.path.isdir(case):
-            make_case(case, eta_ratio, st, mu_f, args.strain)
-        else:
-            print("    resuming from the latest time")
-            for log in ("log.suspensionFoam",):
-                if os.path.exists(os.path.join(case, log)):
-                    os.replace(os.path.join(case, log), os.path.join(case, log + ".previous"))
-        cmd = ["./Allrun"] + (["-parallel", str(args.parallel)] if args.parallel > 1 else [])
-        if subprocess.run(cmd, cwd=case).returncode != 0:
-            failed.append(name)
-            print(f"    FAILED: see {case}/log.*", file=sys.stderr)
-
+    rows = QUICK if args.quick else full_matrix()
+    points = [Point(cases, *row, args.strain) for row in rows]
     if args.dry_run:
+        for p in points:
+            print(p.describe(args.strain))
+        total = sum(p.steps for p in points)
+        print(f"{len(points)} points, {total} fluid steps; about {hms(total * 1.5 / 2)} on 2 cores "
+              "(1.5 s per step of the template cell, two points at a time)")
         return 0
+    os.makedirs(cases, exist_ok=True)
+    failed = run_matrix(points, args)
     out = os.path.join(here, "results")
     post = subprocess.run([os.path.join(root, "bin", "suspensionPost"), "collect", cases, "-o", out])
     if failed:
