@@ -57,10 +57,19 @@ SOLVER_LAW = {0.15: (0.548, 0.60)}
 K_LEVELS = (0.003, 0.01, 0.03, 0.065)
 STOKES = {1000: (0.0125, 0.05, 0.2, 0.65), 100: (0.5, 2, 5, 10), 10: (20, 60, 120, 206.5)}
 REFERENCE_FRICTION = 0.15
-# mu_f 0.5 and 0.8 on a subset: two K at the two outer viscosities (pairs at equal K, St
-# 1200 and 320 times apart), enough for phi_c, a_phi and a collapse alpha per friction
-FRICTION_SUBSET = [(1000, 0.05, 0.01), (1000, 0.65, 0.065), (10, 60, 0.01), (10, 206.5, 0.065)]
+# mu_f 0.5 and 0.8 on a subset: K = 0.01 and 0.065 at each viscosity (St 1200 and 320 times
+# apart at equal K between the outer two), six points per friction for phi_c, a_phi and the
+# collapse alphas
+FRICTION_SUBSET = [(1000, 0.05, 0.01), (1000, 0.65, 0.065), (10, 60, 0.01), (10, 206.5, 0.065),
+                   (100, 2, 0.01), (100, 10, 0.065)]
 FRICTION = (0.5, 0.8)
+# The resolution and size check: one point per viscosity at K = 0.01, repeated at d/h = 10 and
+# on the seed's cell (10 x 10.6 x 10 d, 773 mobile spheres, 7 x 7 per plate) at the template's
+# d/h = 6; in cases_check/, compared with the matrix's points by bin/suspensionPost report
+CHECK_POINTS = [(1000, 0.05, 0.01, 0.15), (100, 2, 0.01, 0.15), (10, 60, 0.01, 0.15)]
+VARIANTS = {"dh10": {"cellsPerD": 10},
+            "seedCell": {"Lx": 10, "Lz": 10, "Ly": 10.6, "nMobile": 773, "plateSpheresPerSide": 7}}
+TEMPLATE_CELLS_PER_D, TEMPLATE_GAP = 6, 4.6    # template d/h; its typical steady gap [d]
 # -quick: four cheap points at eta_f 10 x water, I = 0.1 (K_phi = 0.01 (1/St + 0.1))
 QUICK = [(10, st, 0.01 * (1 / st + 0.1), 0.15) for st in (10, 30, 100, 300)]
 
@@ -77,16 +86,16 @@ def foam_set(case, entry, value, path):
                    cwd=case, check=True, stdout=subprocess.DEVNULL)
 
 
-def point_setup(eta_ratio, st, k_phi, strain):
+def point_setup(eta_ratio, st, k_phi, strain, cells_per_d=TEMPLATE_CELLS_PER_D, gap_d=TEMPLATE_GAP):
     """eta_f, gammaDot, P, deltaT and steps of a point: gammaDot from St, the inertial number
-    from K_phi = I^2 (1/St + alpha_phi) and P = rho_p (gammaDot d / I)^2."""
+    from K_phi = I^2 (1/St + alpha_phi) and P = rho_p (gammaDot d / I)^2; deltaT the Courant
+    limit 0.45 h / (gammaDot gap) at the plates."""
     eta = eta_ratio * WATER
     gamma_dot = st * eta / (RHO * D * D)
     inertial = math.sqrt(k_phi / (1 / st + ALPHA_PHI))
     pressure = RHO * (gamma_dot * D / inertial) ** 2
-    h = D / 6                               # cellsPerD of the template
-    gap = 4.6 * D                           # typical steady gap of the template
-    dt = 0.45 * h / (gamma_dot * gap)
+    h = D / cells_per_d
+    dt = 0.45 * h / (gamma_dot * gap_d * D)
     steps = int(math.ceil(strain / (gamma_dot * dt)))
     return eta, gamma_dot, pressure, dt, steps
 
@@ -163,9 +172,9 @@ def start_packing(case, phi_start):
     return c["mobile"] / (c["area"] * gap_template - c["plates"])
 
 
-def pressure_correctors(eta, dt):
+def pressure_correctors(eta, dt, cells_per_d):
     """PIMPLE nCorrectors: 3 above the viscous number 10 (checkViscousNumber.H)."""
-    h = D / 6
+    h = D / cells_per_d
     return 3 if (eta / RHO) * dt / (h * h) > 10 else 2
 
 
@@ -195,9 +204,19 @@ def contact_time(pressure, gamma_dot, e_dry=0.97):
     return min(1e-2 / gamma_dot, tc_overlap), u_crit
 
 
-def make_case(case, eta_ratio, st, k_phi, mu_f, strain):
-    """cases/<name>: a copy of the template set up for one point (not run)."""
-    eta, gamma_dot, pressure, dt, steps = point_setup(eta_ratio, st, k_phi, strain)
+def variant_geometry(variant):
+    """cellsPerD and the typical steady gap [d] of a variant of the template (None: the
+    template): the gap scales with the mobile spheres per unit plate area."""
+    o = VARIANTS.get(variant, {}) if variant else {}
+    n, area = o.get("nMobile", 160), o.get("Lx", 6) * o.get("Lz", 6)
+    return o.get("cellsPerD", TEMPLATE_CELLS_PER_D), TEMPLATE_GAP * (n / 160) / (area / 36)
+
+
+def make_case(case, eta_ratio, st, k_phi, mu_f, strain, variant=None):
+    """cases/<name>: a copy of the template set up for one point (not run); variant: a key
+    of VARIANTS whose shearCellDict entries replace the template's."""
+    cells_per_d, gap_d = variant_geometry(variant)
+    eta, gamma_dot, pressure, dt, steps = point_setup(eta_ratio, st, k_phi, strain, cells_per_d, gap_d)
     phi_law = planned_phi(mu_f, k_phi)
     phi_planned = starting_phi(mu_f, k_phi)
     shutil.copytree(template, case, ignore=shutil.ignore_patterns("log.*", "processor*", "postProcessing"))
@@ -205,6 +224,8 @@ def make_case(case, eta_ratio, st, k_phi, mu_f, strain):
     foam_set(case, "nu", eta / RHO, "constant/transportProperties")
     foam_set(case, "gammaDot", gamma_dot, "system/shearCellDict")
     foam_set(case, "P", f"{pressure:.8g}", "system/shearCellDict")
+    for key, value in (VARIANTS[variant] if variant else {}).items():
+        foam_set(case, key, value, "system/shearCellDict")
     phi_min = min(phi_law, phi_planned) - PHI_MARGIN
     ly = room_to_dilate(case, phi_min)
     phi_start = start_packing(case, phi_planned)
@@ -219,7 +240,7 @@ def make_case(case, eta_ratio, st, k_phi, mu_f, strain):
     foam_set(case, "shearCell/gammaDot", gamma_dot, "constant/suspensionProperties")
     foam_set(case, "contactLaw/tangential/mu", mu_f, "constant/suspensionProperties")
     foam_set(case, "deltaT", f"{dt:.6g}", "system/controlDict")
-    foam_set(case, "PIMPLE/nCorrectors", pressure_correctors(eta, dt), "system/fvSolution")
+    foam_set(case, "PIMPLE/nCorrectors", pressure_correctors(eta, dt, cells_per_d), "system/fvSolution")
     foam_set(case, "endTime", f"{steps * dt:.8g}", "system/controlDict")
     foam_set(case, "writeInterval", max(1, steps // 4), "system/controlDict")
     return phi_start
@@ -255,11 +276,12 @@ def hms(seconds):
 class Point:
     """One point of the matrix, its case directory and, while it runs, its process."""
 
-    def __init__(self, cases, eta_ratio, st, k_phi, mu_f, strain):
-        self.key = (eta_ratio, st, k_phi, mu_f)
-        self.name = case_name(eta_ratio, st, mu_f)
+    def __init__(self, cases, eta_ratio, st, k_phi, mu_f, strain, variant=None):
+        self.key, self.variant = (eta_ratio, st, k_phi, mu_f), variant
+        self.name = case_name(eta_ratio, st, mu_f) + (f"_{variant}" if variant else "")
         self.case = os.path.join(cases, self.name)
-        self.eta, self.gamma_dot, self.pressure, self.dt, self.steps = point_setup(eta_ratio, st, k_phi, strain)
+        self.eta, self.gamma_dot, self.pressure, self.dt, self.steps = point_setup(
+            eta_ratio, st, k_phi, strain, *variant_geometry(variant))
         self.end_time = self.steps * self.dt
         self.process = None
 
@@ -276,7 +298,7 @@ class Point:
             # built under a temporary name: a set-up that fails leaves no half case to 'resume'
             partial = self.case + ".setup"
             shutil.rmtree(partial, ignore_errors=True)
-            make_case(partial, *self.key, strain)
+            make_case(partial, *self.key, strain, self.variant)
             os.rename(partial, self.case)
         else:
             print(f"    {self.name}: resuming from the latest time")
@@ -355,24 +377,27 @@ def main():
     ap.add_argument("-jobs", type=int, default=None, metavar="J",
                     help="points at a time (default: cores / ranks per point)")
     ap.add_argument("-strain", type=float, default=12.0, help="strain units per point (12)")
+    ap.add_argument("-check", action="store_true",
+                    help="the resolution and size check (d/h = 10; the seed's cell) in cases_check/")
     ap.add_argument("-dry-run", action="store_true", help="list the points and their cost only")
     args = ap.parse_args()
     if args.jobs is None:
         args.jobs = max(1, (os.cpu_count() or 1) // args.parallel)
 
-    cases = os.path.join(here, "cases")
-    rows = QUICK if args.quick else full_matrix()
-    points = [Point(cases, *row, args.strain) for row in rows]
+    cases = os.path.join(here, "cases_check" if args.check else "cases")
+    if args.check:
+        points = [Point(cases, *row, args.strain, v) for v in VARIANTS for row in CHECK_POINTS]
+    else:
+        points = [Point(cases, *row, args.strain) for row in (QUICK if args.quick else full_matrix())]
     if args.dry_run:
         for p in points:
             print(p.describe(args.strain))
         total = sum(p.steps for p in points)
-        print(f"{len(points)} points, {total} fluid steps; about {hms(total * 1.5 / 2)} on 2 cores "
-              "(1.5 s per step of the template cell, two points at a time)")
+        print(f"{len(points)} points, {total} fluid steps")
         return 0
     os.makedirs(cases, exist_ok=True)
     failed = run_matrix(points, args)
-    out = os.path.join(here, "results")
+    out = os.path.join(here, "results", "check") if args.check else os.path.join(here, "results")
     post = subprocess.run([os.path.join(root, "bin", "suspensionPost"), "collect", cases, "-o", out])
     if failed:
         print(f"failed points: {' '.join(failed)}", file=sys.stderr)
