@@ -204,6 +204,122 @@ def fit_mu_collapse(J, I, mu, sigma=None, weighted=True, grid=ALPHA_GRID):
     return r
 
 
+# ----------------------------------------------------------------------------- collapse quality
+COLLAPSE_ALPHAS = (0.01, 0.1, 1.0)    # issue 10: the collapse quantified at these alphas
+
+
+def collapse_scatter(J, I, y, sigma=None, law="phi", alphas=COLLAPSE_ALPHAS, fitted=None,
+                     weighted=True):
+    """How well one law in K = J + alpha I^2 collapses the data, for each alpha (and the
+    fitted one): the law's coefficients refitted at that alpha, then the scatter of the
+    normalised data about it, i.e. of 1 - phi/phi_c about a_phi K^(1/2) (law "phi") or of
+    mu/mu_c - 1 about a_mu K^(1/2) (law "mu"): rms (unweighted) and chi2_red (weighted)."""
+    rows = []
+    for alpha, label in [(a, None) for a in alphas] + ([(fitted, "fitted")] if fitted else []):
+        if not (alpha and np.isfinite(alpha)):
+            continue
+        k = K(J, I, alpha)
+        if law == "phi":
+            f = fit_phi(k, y, sigma, weighted)
+            c, a, sign = f["phi_c"], f["a_phi"], -1.0
+        else:
+            f = fit_mu(k, y, sigma, weighted=weighted)
+            c, a, sign = f["mu_c"], f["a_mu"], 1.0
+        m = _select(k, y)
+        res = sign * (_arr(y)[m] / c - 1.0) - a * np.sqrt(k[m])
+        rows.append({"alpha": float(alpha), "label": label, "rms": float(np.sqrt(np.mean(res ** 2))),
+                     "chi2_red": f["chi2_red"], "c": c, "a": a, "n": int(m.sum())})
+    return rows
+
+
+def alpha_order(J, I, phi, phi_se, mu, mu_se, n_boot=400, seed=1, weighted=True):
+    """The seed's finding alpha_mu < alpha_phi, with a confidence: both collapse alphas
+    (collapse_alpha) refitted on n_boot resamples of the cases (with replacement, resamples
+    with fewer than 4 distinct cases skipped). Returns the fitted alphas, their ratio, the
+    fraction of resamples with alpha_mu < alpha_phi and the 16-84 % and 2.5-97.5 %
+    intervals of log10(alpha_mu/alpha_phi)."""
+    J, I, phi, mu = _arr(J), _arr(I), _arr(phi), _arr(mu)
+    phi_se = None if phi_se is None else _arr(phi_se)
+    mu_se = None if mu_se is None else _arr(mu_se)
+    m = _select(J, I, phi, mu)
+    idx = np.flatnonzero(m)
+    out = {"n": int(idx.size), "n_boot": 0}
+    if idx.size < 4:
+        out["note"] = "fewer than 4 points"
+        return out
+    coarse = (ALPHA_GRID[0], ALPHA_GRID[1], 41)
+
+    def pair(sel, grid):
+        a_phi = collapse_alpha(J[sel], I[sel], phi[sel], None if phi_se is None else phi_se[sel],
+                               weighted, grid)
+        a_mu = collapse_alpha(J[sel], I[sel], mu[sel], None if mu_se is None else mu_se[sel],
+                              weighted, grid)
+        return a_phi, a_mu
+
+    a_phi, a_mu = pair(idx, ALPHA_GRID)
+    out.update(alpha_phi=a_phi["alpha"], alpha_mu=a_mu["alpha"],
+               alpha_phi_at_bound=a_phi["at_bound"], alpha_mu_at_bound=a_mu["at_bound"],
+               ratio=a_mu["alpha"] / a_phi["alpha"])
+    rng = np.random.default_rng(seed)
+    logs = []
+    for _ in range(n_boot):
+        sel = rng.choice(idx, idx.size, replace=True)
+        if np.unique(sel).size < 4:
+            continue
+        bp, bm = pair(sel, coarse)
+        logs.append(math.log10(bm["alpha"] / bp["alpha"]))
+    logs = np.array(logs)
+    out["n_boot"] = int(logs.size)
+    if logs.size:
+        out["fraction_mu_below_phi"] = float(np.mean(logs < 0))
+        out["log10_ratio_68"] = np.percentile(logs, [16, 84]).tolist()
+        out["log10_ratio_95"] = np.percentile(logs, [2.5, 97.5]).tolist()
+    return out
+
+
+def trend_in_log(x, y, sigma=None, weighted=True):
+    """Weighted straight line y = A + B log10(x): the slope B with its standard error (scaled
+    by the reduced chi^2, as the other fits), and whether y rises at every step in x."""
+    x, y = _arr(x), _arr(y)
+    m = _select(x, y) & (x > 0)
+    x, y = x[m], y[m]
+    if x.size < 3:
+        return {"slope": math.nan, "slope_se": math.nan, "n": int(x.size), "note": "fewer than 3 points"}
+    sig = _sigma(None if sigma is None else _arr(sigma)[m], x.size, weighted)
+    f = _curve_fit(lambda u, a, b: a + b * u, np.log10(x), y, sig, [float(np.mean(y)), 0.0],
+                   ["intercept", "slope"])
+    order = np.argsort(x)
+    f["rises_at_every_step"] = bool(np.all(np.diff(y[order]) > 0))
+    return f
+
+
+def fit_phi_collapse(J, I, phi, sigma=None, weighted=True, grid=ALPHA_GRID):
+    """alpha_phi fitted, not imposed: the best-collapse alpha (collapse_alpha), then
+    phi = phi_c (1 - a_phi K^(1/2)) at it, with standard errors of the joint
+    (phi_c, a_phi, ln alpha) fit. Returns {phi_c, a_phi, alpha_phi, their _se, n, chi2_red,
+    at_bound, St_phi = 1/alpha_phi}."""
+    J, I, phi = _arr(J), _arr(I), _arr(phi)
+    m = _select(J, I, phi)
+    if m.sum() < 4:
+        return _nan_result(["phi_c", "a_phi", "alpha_phi"], m.sum(), "fewer than 4 points")
+    sig = None if sigma is None else _arr(sigma)
+    c = collapse_alpha(J, I, phi, sig, weighted, grid)
+    alpha = c["alpha"]
+    r = fit_phi(K(J, I, alpha), phi, sig, weighted=weighted)
+    r.update(alpha_phi=alpha, alpha_phi_se=c["alpha_se"], at_bound=c["at_bound"], St_phi=1.0 / alpha)
+    sj = _sigma(None if sig is None else sig[m], int(m.sum()), weighted)
+    try:
+        jr = _curve_fit(lambda x, pc, a, la: pc * (1 - a * np.sqrt(x[0] + np.exp(la) * x[1])),
+                        np.vstack([J[m], I[m] ** 2]), phi[m], sj,
+                        [r["phi_c"], r["a_phi"], math.log(alpha)], ["phi_c", "a_phi", "ln_alpha"])
+        r["phi_c_se"], r["a_phi_se"] = jr["phi_c_se"], jr["a_phi_se"]
+        if np.isfinite(jr["ln_alpha_se"]):
+            r["alpha_phi_se"] = alpha * jr["ln_alpha_se"]
+    except (RuntimeError, ValueError):
+        pass
+    return r
+
+
 # ----------------------------------------------------------------------------- stress split
 def fit_power(K, y, sigma=None, b=0.0, n=0.5, weighted=True):
     """y = b + a K^n with b and n fixed (linear in a) -> {a, a_se, b, n_exp, n, chi2_red}."""
@@ -326,6 +442,8 @@ def analyse_group(t, mask, alpha_phi, weighted=True):
     g["phi_collapse"] = {k: v for k, v in collapse_alpha(
         J, I, _col(t, "phi")[mask], _col(t, "phi_stderr")[mask], weighted).items()
         if not k.startswith("grid")} if mask.sum() >= 4 else {"alpha": math.nan}
+    g["phi_Kphi_fitted"] = fit_phi_collapse(J, I, _col(t, "phi")[mask], _col(t, "phi_stderr")[mask],
+                                            weighted)
     mu, mu_se = _col(t, "mu")[mask], _col(t, "mu_stderr")[mask]
     g["mu_Kmu"] = fit_mu_collapse(J, I, mu, mu_se, weighted)
     mu_c = g["mu_Kmu"]["mu_c"]
@@ -348,6 +466,19 @@ def analyse_group(t, mask, alpha_phi, weighted=True):
         g["chi_St_by_eta"].append(r)
     g["chi_jamming"] = fit_chi_jamming(St, _col(t, "phi")[mask], g["phi"]["phi_c"], chi, chi_se,
                                        weighted)
+    g["chi_trend_by_eta"] = []
+    for eta, em in _groups(_col(t, "eta_f")[mask]):
+        r = trend_in_log(St[em], chi[em], chi_se[em], weighted)
+        r["eta_f"] = eta
+        g["chi_trend_by_eta"].append(r)
+    # the collapse quantified (issue 10): scatter about the law at fixed alphas and the fitted
+    phi, phi_se = _col(t, "phi")[mask], _col(t, "phi_stderr")[mask]
+    g["phi_collapse_scatter"] = collapse_scatter(J, I, phi, phi_se, "phi",
+                                                 fitted=g["phi_collapse"].get("alpha"),
+                                                 weighted=weighted)
+    g["mu_collapse_scatter"] = collapse_scatter(J, I, mu, mu_se, "mu",
+                                                fitted=g["mu_Kmu"].get("alpha_mu"), weighted=weighted)
+    g["alpha_order"] = alpha_order(J, I, phi, phi_se, mu, mu_se, weighted=weighted)
     return g
 
 

@@ -275,3 +275,22 @@ def case_figure(series, path, window=None, title=None, means=None):
     n = len(panels)
     return _save(fig, path, left=0.12, right=0.97, bottom=0.35 / (2.6 * n) + 0.04,
                  top=1 - 0.45 / (2.6 * n), hspace=0.12)
+
+
+def fig5_strain_series(series, path):
+    """Seed Fig. 5: (a) P_bottom/mean and (b) phi/mean against the strain of the steady
+    window, one line per Stokes number. ``series``: dicts with St, etaRatio and the window's
+    strain (_x), P_bottom (_P) and phi (_phi)."""
+    fig, ax = plt.subplots(2, 1, figsize=(7, 5.6), sharex=True)
+    for i, s in enumerate(series):
+        x = s["_x"] - s["_x"][0]
+        lab = f"St = {s['St']:g} ({s['etaRatio']:g} $\\eta_w$)"
+        ax[0].plot(x, s["_P"] / s["P_mean"], lw=0.8, color=COLORS[i % len(COLORS)], label=lab)
+        ax[1].plot(x, s["_phi"] / s["phi_mean"], lw=0.8, color=COLORS[i % len(COLORS)], label=lab)
+    ax[0].set_ylabel(r"$P/\bar P$ (bottom plate)")
+    ax[1].set_ylabel(r"$\phi/\bar\phi$")
+    ax[1].set_xlabel(r"strain $\dot\gamma\,\delta t$ in the steady window")
+    ax[0].set_title("(a)", loc="left")
+    ax[1].set_title("(b)", loc="left")
+    ax[0].legend(fontsize=7)
+    return _save(fig, path, left=0.13, right=0.97, bottom=0.09, top=0.94, hspace=0.15)

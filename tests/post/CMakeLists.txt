@@ -6,6 +6,8 @@
 #                rheology.dat restarts, unknown columns, truncated lines, stale rows of an
 #                earlier run dropped with a warning (issue 12)
 #   post.plots   the figures are non-empty PNGs (collect, case, library)
+#   post.collapse  the collapse quantified (scatter at fixed and fitted alphas, the confidence
+#                in alpha_mu < alpha_phi by resampling, chi's rise with St) on synthetic sweeps
 #   post.errors  malformed summary.json / rheology.dat and empty sweeps: clear errors naming the
 #                file and key, non-zero exit
 # Python's unittest with Debian's /usr/bin/python3 (numpy, scipy, matplotlib); no pytest, no
@@ -21,7 +23,7 @@ if(NOT POST_PYTHON3)
     find_program(POST_PYTHON3 NAMES python3)
 endif()
 
-foreach(name fits table plots errors)
+foreach(name fits table plots errors collapse)
     if(POST_PYTHON3)
         add_test(NAME post.${name}
                  COMMAND ${POST_PYTHON3} -m unittest -v test_${name}
