@@ -128,10 +128,10 @@ def fig3(summaries, outdir):
 def resolution_check(check_summaries, summaries):
     """Each check case (cases_check/<point>_<variant>) beside the matrix's same point:
     phi and mu differences with their combined standard errors."""
-    base = {s.case: s for s in summaries}
+    base = {os.path.basename(s.casedir): s for s in summaries}
     rows = []
     for c in check_summaries:
-        point, _, variant = c.case.rpartition("_")
+        point, _, variant = os.path.basename(c.casedir).rpartition("_")
         b = base.get(point)
         row = {"case": c.case, "variant": variant, "point": point, **_case_key(c), **case_cost(c.casedir)}
         for q in ("phi", "mu", "slidingFraction"):
@@ -210,8 +210,13 @@ def _template_cell(casedir):
 
 
 # ----------------------------------------------------------------------------- page
+def _f(v):
+    """A JSON number back to a float (jsonable writes NaN as null)."""
+    return math.nan if v is None else v
+
+
 def _pm(v, se):
-    return F.fmt_pm(v, se)
+    return F.fmt_pm(_f(v), _f(se))
 
 
 def _g(v, fmt="{:.3g}"):
@@ -240,14 +245,14 @@ def _table_points(R):
     lines = ["| case | η_f/η_w | St | K_φ | φ | μ | μ_n | μ_t | μ_h | P_bottom/P | χ (sliding fraction) "
              "| steady window (strain) | wall [s] |", "|---" * 13 + "|"]
     for p in sorted(R["points"], key=lambda p: (p["mu_f"], -p["etaRatio"], p["St"])):
-        P = p.get("P_bottom", math.nan)
+        P, P_se, P_imposed = _f(p.get("P_bottom")), _f(p.get("P_bottom_stderr")), _f(p.get("P_imposed"))
         lines.append("| {} | {:g} | {:g} | {:.3g} | {} | {} | {} | {} | {} | {} | {} | {:.1f}-{:.1f}{} | {:.0f} |".format(
             p["case"], p["etaRatio"], p["St"], p["K_phi"], _pm(p["phi"], p["phi_stderr"]),
             _pm(p["mu"], p["mu_stderr"]), _pm(p["mu_n"], p["mu_n_stderr"]),
             _pm(p["mu_t"], p["mu_t_stderr"]), _pm(p["mu_h"], p["mu_h_stderr"]),
-            _pm(P / p["P_imposed"], p["P_bottom_stderr"] / p["P_imposed"]) if p.get("P_imposed") else "–",
+            _pm(P / P_imposed, P_se / P_imposed) if P_imposed > 0 else "–",
             _pm(p["slidingFraction"], p["slidingFraction_stderr"]),
-            p["strainWindow"][0], p["strainWindow"][1], " (top wall!)" if p["topWallFlagged"] else "",
+            _f(p["strainWindow"][0]), _f(p["strainWindow"][1]), " (top wall!)" if p["topWallFlagged"] else "",
             p["wallSeconds"]))
     return "\n".join(lines)
 
@@ -284,7 +289,7 @@ def _collapse(R):
             for r in rows:
                 out.append("| {} ({}) | {}{} | {:.4f} | {} |".format(
                     law, what, _g(r["alpha"]), " (fitted)" if r["label"] == "fitted" else "",
-                    r["rms"], _g(r["chi2_red"])))
+                    _f(r["rms"]), _g(r["chi2_red"])))
         o = g["alpha_order"]
         if o.get("n_boot"):
             lo, hi = o["log10_ratio_95"]
@@ -339,7 +344,7 @@ def _check(R):
            "|---" * 9 + "|"]
     for r in R["check"]:
         out.append("| {} | {} | {:.0f} | {} | {} | {} | {} | {} | {:.0f} |".format(
-            r["point"], r["variant"], r["cells"], _pm(r["phi"], r["phi_stderr"]),
+            r["point"], r["variant"], _f(r["cells"]), _pm(r["phi"], r["phi_stderr"]),
             _pm(r.get("dphi", math.nan), r.get("dphi_stderr", math.nan)), _pm(r["mu"], r["mu_stderr"]),
             _pm(r.get("dmu", math.nan), r.get("dmu_stderr", math.nan)),
             _pm(r.get("dslidingFraction", math.nan), r.get("dslidingFraction_stderr", math.nan)),

@@ -8,6 +8,8 @@
 #   post.plots   the figures are non-empty PNGs (collect, case, library)
 #   post.collapse  the collapse quantified (scatter at fixed and fitted alphas, the confidence
 #                in alpha_mu < alpha_phi by resampling, chi's rise with St) on synthetic sweeps
+#   post.report  suspensionPost report on a synthetic sweep: cost, check, Fig. 5, and the page
+#                a function of results.json alone
 #   post.errors  malformed summary.json / rheology.dat and empty sweeps: clear errors naming the
 #                file and key, non-zero exit
 # Python's unittest with Debian's /usr/bin/python3 (numpy, scipy, matplotlib); no pytest, no
@@ -23,7 +25,7 @@ if(NOT POST_PYTHON3)
     find_program(POST_PYTHON3 NAMES python3)
 endif()
 
-foreach(name fits table plots errors collapse)
+foreach(name fits table plots errors collapse report)
     if(POST_PYTHON3)
         add_test(NAME post.${name}
                  COMMAND ${POST_PYTHON3} -m unittest -v test_${name}
