@@ -1,22 +1,23 @@
 #!/usr/bin/python3
-"""The seed paper's viscous-inertial sweep (Konidena et al., Figs. 1, 2, 4, 5).
+"""The seed paper's viscous-inertial sweep (Konidena et al., Figs. 1-5, Table I).
 
-Every point is a copy of tutorials/shearCell with its own fluid viscosity
-eta_f, shear rate gammaDot (from the Stokes number St = rho_p d^2 gammaDot /
-eta_f) and interparticle friction mu_f, in cases/<name>/. Finished cases
-(postProcessing/rheology/summary.json present) are skipped; unfinished ones
-resume from their latest time (startFrom latestTime). Then
-bin/suspensionPost collect writes table.csv, fits.json, Table I and the
-figures into results/.
+Every point is a copy of tutorials/shearCell with its own fluid viscosity eta_f, shear rate
+gammaDot (from the Stokes number St = rho_p d^2 gammaDot / eta_f), imposed P (from the target
+K_phi = J + 0.1 I^2) and interparticle friction mu_f, in cases/<name>/. The points run -jobs
+at a time (default: cores / ranks per point) with a progress line and an estimate of the time
+left every minute. Finished cases (postProcessing/rheology/summary.json present) are skipped;
+unfinished ones resume from their latest time (startFrom latestTime). Then
+bin/suspensionPost collect writes table.csv, fits.json, Table I and the figures into
+results/; `bin/suspensionPost report` makes doc/results.md (doc/results.md says how).
 
 The fluid time step of each point is the Courant limit at the plates,
 0.45 h / (gammaDot gap): the fluid-particle coupling is semi-implicit and
 the lubrication implicit (doc/immersedBoundary.md, doc/dem.md), so the
 particles' response times do not bound it. Where the viscous number
 nu dt/h^2 exceeds 10 the point runs three pressure correctors (the solver
-refuses fewer there). The cost is printed before a point runs.
+refuses fewer there).
 
-usage: runSweep.py [-quick] [-parallel N] [-strain S] [-dry-run]
+usage: runSweep.py [-quick | -check] [-parallel N] [-jobs J] [-strain S] [-dry-run]
 """
 import argparse
 import math
@@ -56,6 +57,10 @@ SOLVER_LAW = {0.15: (0.548, 0.60)}
 # St 0.0125, 20 and 120, Fig. 5. Rows: (eta_f / water, St, K_phi).
 K_LEVELS = (0.003, 0.01, 0.03, 0.065)
 STOKES = {1000: (0.0125, 0.05, 0.2, 0.65), 100: (0.5, 2, 5, 10), 10: (20, 60, 120, 206.5)}
+# the edges of the range, K_phi = 1e-3 and 0.1, at St 0.01-1, 0.3-20 and 10-300: the whole
+# seed range of St (0.01-300) and of K
+EDGES = [(1000, 0.01, 0.001), (1000, 1.0, 0.1), (100, 0.3, 0.001), (100, 20, 0.1),
+         (10, 10, 0.001), (10, 300, 0.1)]
 REFERENCE_FRICTION = 0.15
 # mu_f 0.5 and 0.8 on a subset: K = 0.01 and 0.065 at each viscosity (St 1200 and 320 times
 # apart at equal K between the outer two), six points per friction for phi_c, a_phi and the
@@ -77,6 +82,7 @@ QUICK = [(10, st, 0.01 * (1 / st + 0.1), 0.15) for st in (10, 30, 100, 300)]
 def full_matrix():
     """Every point of the sweep, (eta_f / water, St, K_phi, mu_f); mu_f = 0.15 first."""
     points = [(e, st, k, REFERENCE_FRICTION) for e, sts in STOKES.items() for st, k in zip(sts, K_LEVELS)]
+    points += [(e, st, k, REFERENCE_FRICTION) for e, st, k in EDGES]
     points += [(e, st, k, m) for m in FRICTION for e, st, k in FRICTION_SUBSET]
     return points
 
