@@ -69,11 +69,14 @@ FRICTION_SUBSET = [(1000, 0.05, 0.01), (1000, 0.65, 0.065), (10, 60, 0.01), (10,
                    (100, 2, 0.01), (100, 10, 0.065)]
 FRICTION = (0.5, 0.8)
 # The resolution and size check: one point per viscosity at K = 0.01, repeated at d/h = 10 and
-# on the seed's cell (10 x 10.6 x 10 d, 773 mobile spheres, 7 x 7 per plate) at the template's
-# d/h = 6; in cases_check/, compared with the matrix's points by bin/suspensionPost report
+# on the seed's cell (10 x 10.6 x 10 d, 773 mobile spheres, 7 x 7 per plate; Ly 10.625 d, a
+# whole number of cells, then raised for room to dilate) at d/h = 8 (the paper's 20 is not
+# affordable here); in cases_check/, compared with the matrix's points by
+# bin/suspensionPost report
 CHECK_POINTS = [(1000, 0.05, 0.01, 0.15), (100, 2, 0.01, 0.15), (10, 60, 0.01, 0.15)]
 VARIANTS = {"dh10": {"cellsPerD": 10},
-            "seedCell": {"Lx": 10, "Lz": 10, "Ly": 10.6, "nMobile": 773, "plateSpheresPerSide": 7}}
+            "seedCell": {"Lx": 10, "Lz": 10, "Ly": 10.625, "nMobile": 773, "plateSpheresPerSide": 7,
+                         "cellsPerD": 8}}
 TEMPLATE_CELLS_PER_D, TEMPLATE_GAP = 6, 4.6    # template d/h; its typical steady gap [d]
 # -quick: four cheap points at eta_f 10 x water, I = 0.1 (K_phi = 0.01 (1/St + 0.1))
 QUICK = [(10, st, 0.01 * (1 / st + 0.1), 0.15) for st in (10, 30, 100, 300)]
