@@ -10,6 +10,8 @@
 #                in alpha_mu < alpha_phi by resampling, chi's rise with St) on synthetic sweeps
 #   post.report  suspensionPost report on a synthetic sweep: cost, check, Fig. 5, and the page
 #                a function of results.json alone
+#   post.network the force-network renders (pvbatch under xvfb-run) of a synthetic contacts.h5:
+#                three PNGs with colour, counts and force ratios in the JSON (seed Fig. 3)
 #   post.errors  malformed summary.json / rheology.dat and empty sweeps: clear errors naming the
 #                file and key, non-zero exit
 # Python's unittest with Debian's /usr/bin/python3 (numpy, scipy, matplotlib); no pytest, no
@@ -25,7 +27,7 @@ if(NOT POST_PYTHON3)
     find_program(POST_PYTHON3 NAMES python3)
 endif()
 
-foreach(name fits table plots errors collapse report)
+foreach(name fits table plots errors collapse report network)
     if(POST_PYTHON3)
         add_test(NAME post.${name}
                  COMMAND ${POST_PYTHON3} -m unittest -v test_${name}
