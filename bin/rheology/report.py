@@ -118,6 +118,11 @@ def fig3(summaries, outdir):
                 os.path.join(s.casedir, "postProcessing", "contacts.xdmf"), prefix,
                 title=f"eta_f = {eta_ratio:g} x water, St = {st:g}")
             entry["png"] = [os.path.basename(prefix + f"_{k}.png") for k in ("tangential", "rolling", "sliding")]
+            # paths relative to the case and to results/: the JSON is committed
+            entry["network"]["file"] = os.path.relpath(entry["network"]["file"], os.path.dirname(s.casedir))
+            entry["network"]["images"] = {k: os.path.basename(v) for k, v in entry["network"]["images"].items()}
+            with open(prefix + "_network.json", "w") as f:
+                json.dump(entry["network"], f, indent=2)
         except RuntimeError as e:
             entry["error"] = str(e)
         out.append(entry)
@@ -361,7 +366,13 @@ def _fig3(R):
             continue
         n = e["network"]
         out.append(" ".join(f"![{k}](results/{p})" for k, p in zip(("tangential", "rolling", "sliding"), e["png"])))
-        out.append("\n" + ", ".join(f"{k} = {_g(v)}" for k, v in n.items() if isinstance(v, (int, float))) + "\n")
+        out.append(f"\nSnapshot t = {_g(n['time'])} s (the last write), {n['n_contacts']} contacts, "
+                   f"mean total contact force <|F|> = {_g(n['mean_total_force'])} N; colour and tube "
+                   "width: |F_t|/<|F|>, one scale for the three images.\n")
+        out.append("| set | contacts | mean abs(F_t)/<abs(F)> | max |\n|---|---|---|---|")
+        for k in ("tangential", "rolling", "sliding"):
+            out.append(f"| {k} | {n[k]['count']} | {_g(n[k]['mean'])} | {_g(n[k]['max'])} |")
+        out.append("")
     return "\n".join(out) if out else "Not rendered (the two K = 0.065 points are not in the sweep output)."
 
 
@@ -369,7 +380,11 @@ def _fig5(R):
     f = R["fig5"]
     if not f["points"]:
         return "The three Stokes numbers are not in the sweep output."
-    out = [f"![Fig. 5](results/{f['png']})\n", "| St | η_f/η_w | window (strain) | rms P/P̄ | rms φ/φ̄ |",
+    out = [f"![Fig. 5](results/{f['png']})\n",
+           "P is the suspension's normal stress on the bottom plate: the free top plate moves so "
+           "that its own balances the imposed load at every step, and the response shows in φ. "
+           "Relative rms over the steady window:\n",
+           "| St | η_f/η_w | window (strain) | rms P/P̄ | rms φ/φ̄ |",
            "|---|---|---|---|---|"]
     for p in f["points"]:
         out.append("| {:g} | {:g} | {:.1f}-{:.1f} | {:.4f} | {:.5f} |".format(
