@@ -169,38 +169,63 @@ def collapse_alpha(J, I, y, sigma=None, weighted=True, grid=ALPHA_GRID):
             "grid_alpha": (10.0 ** g).tolist(), "grid_residual": res.tolist()}
 
 
+# the two laws of a collapse fit: the fit at a fixed alpha, the names of (c, a, alpha), and the
+# model of the joint (c, a, ln alpha) fit, x = (J, I^2)
+_COLLAPSE_LAWS = {
+    "phi": (lambda k, y, s, w: fit_phi(k, y, s, w), ("phi_c", "a_phi", "alpha_phi"),
+            lambda x, c, a, la: c * (1 - a * np.sqrt(x[0] + np.exp(la) * x[1]))),
+    "mu": (lambda k, y, s, w: fit_mu(k, y, s, weighted=w), ("mu_c", "a_mu", "alpha_mu"),
+           lambda x, c, a, la: c * (1 + a * np.sqrt(x[0] + np.exp(la) * x[1]))),
+}
+
+
+def _collapse_fit(J, I, y, sigma, weighted, grid, law):
+    """Best-collapse alpha (collapse_alpha), the law's (c, a) at it, and standard errors of
+    the joint (c, a, ln alpha) fit started at that optimum (they include the correlation of
+    alpha with the other two)."""
+    fit, (cn, an, alphan), model = _COLLAPSE_LAWS[law]
+    J, I, y = _arr(J), _arr(I), _arr(y)
+    m = _select(J, I, y)
+    if m.sum() < 4:
+        return _nan_result([cn, an, alphan], m.sum(), "fewer than 4 points")
+    sig = None if sigma is None else _arr(sigma)
+    c = collapse_alpha(J, I, y, sig, weighted, grid)
+    alpha = c["alpha"]
+    r = fit(K(J, I, alpha), y, sig, weighted)
+    r.update({alphan: alpha, alphan + "_se": c["alpha_se"], "at_bound": c["at_bound"],
+              "collapse_residual": c["residual"]})
+    mm = m if sig is None else m & np.isfinite(sig)
+    sj = _sigma(None if sig is None else sig[mm], int(mm.sum()), weighted)
+    try:
+        jr = _curve_fit(model, np.vstack([J[mm], I[mm] ** 2]), y[mm], sj,
+                        [r[cn], r[an], math.log(alpha)], [cn, an, "ln_alpha"])
+        r[cn + "_se"], r[an + "_se"] = jr[cn + "_se"], jr[an + "_se"]
+        if np.isfinite(jr["ln_alpha_se"]):
+            r[alphan + "_se"] = alpha * jr["ln_alpha_se"]
+    except (RuntimeError, ValueError):
+        pass
+    return r
+
+
 def fit_mu_collapse(J, I, mu, sigma=None, weighted=True, grid=ALPHA_GRID):
     """Best-collapse alpha_mu, then mu = mu_c (1 + a_mu K_mu^(1/2)) at that alpha_mu.
 
     Returns {mu_c, a_mu, alpha_mu, their _se, n, chi2_red, weighted, at_bound, St_mu}
     (St_mu = 1/alpha_mu, the seed's St^mu_{v->i}).
     """
-    J, I, mu = _arr(J), _arr(I), _arr(mu)
-    m = _select(J, I, mu)
-    if m.sum() < 4:
-        return _nan_result(["mu_c", "a_mu", "alpha_mu"], m.sum(), "fewer than 4 points")
-    sig = None if sigma is None else _arr(sigma)
-    c = collapse_alpha(J, I, mu, sig, weighted, grid)
-    alpha = c["alpha"]
-    r = fit_mu(K(J, I, alpha), mu, sig, weighted=weighted)
-    r["alpha_mu"] = alpha
-    r["alpha_mu_se"] = c["alpha_se"]
-    r["at_bound"] = c["at_bound"]
-    r["St_mu"] = 1.0 / alpha
-    r["collapse_residual"] = c["residual"]
-    # joint (mu_c, a_mu, ln alpha) fit from the collapse optimum: standard errors that include
-    # the correlation of alpha_mu with the other two
-    mm = m if sig is None else m & np.isfinite(sig)
-    sj = _sigma(None if sig is None else sig[mm], int(mm.sum()), weighted)
-    try:
-        jr = _curve_fit(lambda x, mc, a, la: mc * (1 + a * np.sqrt(x[0] + np.exp(la) * x[1])),
-                        np.vstack([J[mm], I[mm] ** 2]), mu[mm], sj,
-                        [r["mu_c"], r["a_mu"], math.log(alpha)], ["mu_c", "a_mu", "ln_alpha"])
-        r["mu_c_se"], r["a_mu_se"] = jr["mu_c_se"], jr["a_mu_se"]
-        if np.isfinite(jr["ln_alpha_se"]):
-            r["alpha_mu_se"] = alpha * jr["ln_alpha_se"]
-    except (RuntimeError, ValueError):
-        pass
+    r = _collapse_fit(J, I, mu, sigma, weighted, grid, "mu")
+    if "note" not in r:
+        r["St_mu"] = 1.0 / r["alpha_mu"]
+    return r
+
+
+def fit_phi_collapse(J, I, phi, sigma=None, weighted=True, grid=ALPHA_GRID):
+    """alpha_phi fitted, not imposed: the best-collapse alpha, then phi = phi_c (1 - a_phi
+    K^(1/2)) at it. Returns {phi_c, a_phi, alpha_phi, their _se, n, chi2_red, at_bound,
+    St_phi = 1/alpha_phi}."""
+    r = _collapse_fit(J, I, phi, sigma, weighted, grid, "phi")
+    if "note" not in r:
+        r["St_phi"] = 1.0 / r["alpha_phi"]
     return r
 
 
@@ -291,33 +316,6 @@ def trend_in_log(x, y, sigma=None, weighted=True):
     order = np.argsort(x)
     f["rises_at_every_step"] = bool(np.all(np.diff(y[order]) > 0))
     return f
-
-
-def fit_phi_collapse(J, I, phi, sigma=None, weighted=True, grid=ALPHA_GRID):
-    """alpha_phi fitted, not imposed: the best-collapse alpha (collapse_alpha), then
-    phi = phi_c (1 - a_phi K^(1/2)) at it, with standard errors of the joint
-    (phi_c, a_phi, ln alpha) fit. Returns {phi_c, a_phi, alpha_phi, their _se, n, chi2_red,
-    at_bound, St_phi = 1/alpha_phi}."""
-    J, I, phi = _arr(J), _arr(I), _arr(phi)
-    m = _select(J, I, phi)
-    if m.sum() < 4:
-        return _nan_result(["phi_c", "a_phi", "alpha_phi"], m.sum(), "fewer than 4 points")
-    sig = None if sigma is None else _arr(sigma)
-    c = collapse_alpha(J, I, phi, sig, weighted, grid)
-    alpha = c["alpha"]
-    r = fit_phi(K(J, I, alpha), phi, sig, weighted=weighted)
-    r.update(alpha_phi=alpha, alpha_phi_se=c["alpha_se"], at_bound=c["at_bound"], St_phi=1.0 / alpha)
-    sj = _sigma(None if sig is None else sig[m], int(m.sum()), weighted)
-    try:
-        jr = _curve_fit(lambda x, pc, a, la: pc * (1 - a * np.sqrt(x[0] + np.exp(la) * x[1])),
-                        np.vstack([J[m], I[m] ** 2]), phi[m], sj,
-                        [r["phi_c"], r["a_phi"], math.log(alpha)], ["phi_c", "a_phi", "ln_alpha"])
-        r["phi_c_se"], r["a_phi_se"] = jr["phi_c_se"], jr["a_phi_se"]
-        if np.isfinite(jr["ln_alpha_se"]):
-            r["alpha_phi_se"] = alpha * jr["ln_alpha_se"]
-    except (RuntimeError, ValueError):
-        pass
-    return r
 
 
 # ----------------------------------------------------------------------------- stress split

@@ -18,7 +18,12 @@ from rheology import network
 HAVE_PV = shutil.which("pvbatch") is not None and (
     shutil.which("xvfb-run") is not None or bool(os.environ.get("DISPLAY")))
 
-STEP_XML = """      <Grid Name="{name}" GridType="Uniform">
+ATTRIBUTE_XML = """        <Attribute Name="{attr}" AttributeType="Scalar" Center="Cell">
+          <DataItem Dimensions="{{m}}" NumberType="{kind}" Precision="{prec}" Format="HDF">contacts.h5:/{{name}}/{attr}</DataItem>
+        </Attribute>
+"""
+# the layout ContactNetworkWriter writes (src/particleIO), attributes in its order
+STEP_XML = ("""      <Grid Name="{name}" GridType="Uniform">
         <Time Value="{time!r}"/>
         <Topology TopologyType="Polyline" NumberOfElements="{m}" NodesPerElement="2">
           <DataItem Dimensions="{m} 2" NumberType="Int" Precision="8" Format="HDF">contacts.h5:/{name}/connectivity</DataItem>
@@ -26,26 +31,11 @@ STEP_XML = """      <Grid Name="{name}" GridType="Uniform">
         <Geometry GeometryType="XYZ">
           <DataItem Dimensions="{n} 3" NumberType="Float" Precision="8" Format="HDF">contacts.h5:/{name}/points</DataItem>
         </Geometry>
-        <Attribute Name="idA" AttributeType="Scalar" Center="Cell">
-          <DataItem Dimensions="{m}" NumberType="Int" Precision="8" Format="HDF">contacts.h5:/{name}/idA</DataItem>
-        </Attribute>
-        <Attribute Name="idB" AttributeType="Scalar" Center="Cell">
-          <DataItem Dimensions="{m}" NumberType="Int" Precision="8" Format="HDF">contacts.h5:/{name}/idB</DataItem>
-        </Attribute>
-        <Attribute Name="lubricationForce" AttributeType="Scalar" Center="Cell">
-          <DataItem Dimensions="{m}" NumberType="Float" Precision="8" Format="HDF">contacts.h5:/{name}/lubricationForce</DataItem>
-        </Attribute>
-        <Attribute Name="normalForce" AttributeType="Scalar" Center="Cell">
-          <DataItem Dimensions="{m}" NumberType="Float" Precision="8" Format="HDF">contacts.h5:/{name}/normalForce</DataItem>
-        </Attribute>
-        <Attribute Name="state" AttributeType="Scalar" Center="Cell">
-          <DataItem Dimensions="{m}" NumberType="Int" Precision="4" Format="HDF">contacts.h5:/{name}/state</DataItem>
-        </Attribute>
-        <Attribute Name="tangentialForce" AttributeType="Scalar" Center="Cell">
-          <DataItem Dimensions="{m}" NumberType="Float" Precision="8" Format="HDF">contacts.h5:/{name}/tangentialForce</DataItem>
-        </Attribute>
-      </Grid>
-"""
+""" + "".join(ATTRIBUTE_XML.format(attr=a, kind=k, prec=p) for a, k, p in (
+    ("idA", "Int", 8), ("idB", "Int", 8), ("lubricationForce", "Float", 8),
+    ("normalForce", "Float", 8), ("state", "Int", 4), ("tangentialForce", "Float", 8)))
+    + """      </Grid>
+""")
 HEAD = """<?xml version="1.0" ?>
 <!DOCTYPE Xdmf SYSTEM "Xdmf.dtd" []>
 <Xdmf Version="2.0" xmlns:xi="http://www.w3.org/2001/XInclude">
