@@ -39,7 +39,7 @@ ALPHA_PHI = 0.1                    # the seed's alpha_phi: K_phi = J + 0.1 I^2 =
 # must be able to dilate below that phi (PHI_MARGIN under it): shearCellSetup checks it
 # (phiMin), and the point's Ly is raised where the template's reservoir is too short
 TABLE_I = {0.15: (0.60, 0.62), 0.5: (0.58, 0.75), 0.8: (0.55, 0.82)}
-PHI_MARGIN = 0.02
+PHI_MARGIN = 0.05   # 0.02 let the plate reach the top wall at eta_f 10, St 120 and 206.5 (session 6)
 # this solver's own phi(K) on the template cell (d/h = 6, 160 spheres between plates), where
 # measured: at mu_f = 0.15 the law through the steady phi of benchmarks/viscousRegime (session
 # 5: 0.533 at St 10, K = 0.002; 0.514 at St 1, K = 0.011; 0.445 at St 0.1, K = 0.1, where the
@@ -69,14 +69,14 @@ FRICTION_SUBSET = [(1000, 0.05, 0.01), (1000, 0.65, 0.065), (10, 60, 0.01), (10,
                    (100, 2, 0.01), (100, 10, 0.065)]
 FRICTION = (0.5, 0.8)
 # The resolution and size check: one point per viscosity at K = 0.01, repeated at d/h = 10 and
-# on the seed's cell (10 x 10.6 x 10 d, 773 mobile spheres, 7 x 7 per plate; Ly 10.625 d, a
-# whole number of cells, then raised for room to dilate) at d/h = 8 (the paper's 20 is not
-# affordable here); in cases_check/, compared with the matrix's points by
-# bin/suspensionPost report
+# on the seed's cell (10 x 10.6 x 10 d, 773 mobile spheres, 7 x 7 per plate; Ly 10.5 d, a
+# whole number of cells, then raised for room to dilate) at the template's d/h = 6, so that
+# each variant changes one thing (at d/h = 8 the seed's cell costs about 1.5 s per step on one
+# core, 36 min per point: not affordable within one session beside the matrix); in
+# cases_check/, compared with the matrix's points by bin/suspensionPost report
 CHECK_POINTS = [(1000, 0.05, 0.01, 0.15), (100, 2, 0.01, 0.15), (10, 60, 0.01, 0.15)]
 VARIANTS = {"dh10": {"cellsPerD": 10},
-            "seedCell": {"Lx": 10, "Lz": 10, "Ly": 10.625, "nMobile": 773, "plateSpheresPerSide": 7,
-                         "cellsPerD": 8}}
+            "seedCell": {"Lx": 10, "Lz": 10, "Ly": 10.5, "nMobile": 773, "plateSpheresPerSide": 7}}
 TEMPLATE_CELLS_PER_D, TEMPLATE_GAP = 6, 4.6    # template d/h; its typical steady gap [d]
 # -quick: four cheap points at eta_f 10 x water, I = 0.1 (K_phi = 0.01 (1/St + 0.1))
 QUICK = [(10, st, 0.01 * (1 / st + 0.1), 0.15) for st in (10, 30, 100, 300)]
