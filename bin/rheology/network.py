@@ -41,21 +41,23 @@ def render_force_network(contacts_xdmf, prefix, time=None, title=None, timeout=9
         cmd += ["--time", repr(float(time))]
     if title is not None:
         cmd += ["--title", str(title)]
-    for attempt in range(2):
+    attempts = 3
+    for attempt in range(1, attempts + 1):
         try:
             proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                   universal_newlines=True, timeout=timeout)
         except subprocess.TimeoutExpired:
             raise RuntimeError("%s: pvbatch did not finish within %d s" % (contacts_xdmf, timeout))
-        # pvbatch 5.11 under Xvfb now and then aborts (SIGABRT, exit 134) while creating its
-        # render window (vtkXOpenGLRenderWindow::CreateAWindow); one retry
-        if proc.returncode != 134 or "CreateAWindow" not in (proc.stderr or ""):
+        # pvbatch 5.11 under Xvfb now and then aborts (SIGABRT, exit 134, in
+        # vtkXOpenGLRenderWindow::CreateAWindow; on a loaded machine also while Xvfb starts):
+        # retried. Exit 2 is the script's own input error: not retried.
+        if proc.returncode in (0, 2):
             break
     json_path = str(prefix) + "_network.json"
     if proc.returncode != 0:
         tail = "\n".join((proc.stderr or proc.stdout or "").strip().splitlines()[-8:])
-        raise RuntimeError("%s: force-network rendering failed (pvbatch exit %d):\n%s"
-                           % (contacts_xdmf, proc.returncode, tail))
+        raise RuntimeError("%s: force-network rendering failed (pvbatch exit %d, %d attempt(s)):\n%s"
+                           % (contacts_xdmf, proc.returncode, attempt, tail))
     if not os.path.isfile(json_path):
         raise RuntimeError("%s: pvbatch exited 0 but wrote no %s" % (contacts_xdmf, json_path))
     with open(json_path) as f:
