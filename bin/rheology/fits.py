@@ -238,7 +238,9 @@ def collapse_scatter(J, I, y, sigma=None, law="phi", alphas=COLLAPSE_ALPHAS, fit
     """How well one law in K = J + alpha I^2 collapses the data, for each alpha (and the
     fitted one): the law's coefficients refitted at that alpha, then the scatter of the
     normalised data about it, i.e. of 1 - phi/phi_c about a_phi K^(1/2) (law "phi") or of
-    mu/mu_c - 1 about a_mu K^(1/2) (law "mu"): rms (unweighted) and chi2_red (weighted)."""
+    mu/mu_c - 1 about a_mu K^(1/2) (law "mu"): rms (unweighted), rel_rms (of the residual
+    relative to the law, y/fit - 1, which does not depend on the c of each alpha) and chi2_red
+    (weighted)."""
     rows = []
     for alpha, label in [(a, None) for a in alphas] + ([(fitted, "fitted")] if fitted else []):
         if not (alpha and np.isfinite(alpha)):
@@ -252,7 +254,11 @@ def collapse_scatter(J, I, y, sigma=None, law="phi", alphas=COLLAPSE_ALPHAS, fit
             c, a, sign = f["mu_c"], f["a_mu"], 1.0
         m = _select(k, y)
         res = sign * (_arr(y)[m] / c - 1.0) - a * np.sqrt(k[m])
+        # the same residual relative to the law's value: independent of the law's c, which
+        # changes with alpha (the rms above is in units of that alpha's phi_c or mu_c)
+        rel = res / (1.0 + sign * a * np.sqrt(k[m]))
         rows.append({"alpha": float(alpha), "label": label, "rms": float(np.sqrt(np.mean(res ** 2))),
+                     "rel_rms": float(np.sqrt(np.mean(rel ** 2))),
                      "chi2_red": f["chi2_red"], "c": c, "a": a, "n": int(m.sum())})
     return rows
 

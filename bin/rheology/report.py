@@ -285,16 +285,17 @@ def _table_I(R):
 
 
 def _collapse(R):
-    out = []
+    out = ["The rms of the scatter is in units of each α's own φ_c or μ_c; the rms of y/fit − 1 "
+           "and χ²_red (weighted by the points' standard errors) compare the α's directly.\n"]
     for g in R["fits"]["groups"]:
         out.append(f"**μ_f = {g['mu_f']:g}** ({g['n_cases']} points)\n")
-        out.append("| law | α | rms of the scatter | χ²_red |\n|---|---|---|---|")
+        out.append("| law | α | rms of the scatter | rms of y/fit − 1 | χ²_red |\n|---|---|---|---|---|")
         for law, rows, what in (("φ", g["phi_collapse_scatter"], "1 − φ/φ_c about a_φ K^½"),
                                 ("μ", g["mu_collapse_scatter"], "μ/μ_c − 1 about a_μ K^½")):
             for r in rows:
-                out.append("| {} ({}) | {}{} | {:.4f} | {} |".format(
+                out.append("| {} ({}) | {}{} | {:.4f} | {:.4f} | {} |".format(
                     law, what, _g(r["alpha"]), " (fitted)" if r["label"] == "fitted" else "",
-                    _f(r["rms"]), _g(r["chi2_red"])))
+                    _f(r["rms"]), _f(r.get("rel_rms")), _g(r["chi2_red"])))
         o = g["alpha_order"]
         if o.get("n_boot"):
             lo, hi = o["log10_ratio_95"]

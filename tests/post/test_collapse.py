@@ -4,7 +4,8 @@ Synthetic data as in post.fits (synth.make_points: 3 viscosities x 10 cases, 1 %
 alpha_phi = 0.1, alpha_mu = 0.029). Checked:
 * collapse_scatter: at the true alpha the scatter of 1 - phi/phi_c about a_phi K^(1/2) is the
   noise (chi2_red 0.3-2 with the quoted 1 % errors), at alpha 0.01 and 1 its rms is at least
-  twice that at the true alpha; the same for mu/mu_c - 1 with alpha_mu;
+  twice that at the true alpha, and the residual relative to the law is the 1 % noise (< 1.5 %)
+  at the true alpha and twice that off it; the same for mu/mu_c - 1 with alpha_mu;
 * fit_phi_collapse: alpha_phi, phi_c and a_phi within 4 of their (small) standard errors;
 * alpha_order: with the seed's alphas (ratio 0.29) at least 95 % of the resamples have
   alpha_mu < alpha_phi; with alpha_mu = alpha_phi the fraction lies between 10 % and 90 %;
@@ -34,6 +35,9 @@ class CollapseScatter(unittest.TestCase):
         self.assertTrue(0.3 < chi2[true_alpha] < 2.0, rows)
         self.assertGreater(rms[0.01], 2 * rms[true_alpha], rows)
         self.assertGreater(rms[1.0], 2 * rms[true_alpha], rows)
+        rel = {r["alpha"]: r["rel_rms"] for r in rows}     # the 1 % noise, relative
+        self.assertLess(rel[true_alpha], 0.015, rows)
+        self.assertGreater(min(rel[0.01], rel[1.0]), 2 * rel[true_alpha], rows)
 
     def test_phi(self):
         self._check("phi", self.p["phi"], self.p["phi_stderr"], synth.TRUE["alpha_phi"])
