@@ -34,7 +34,10 @@ SEED = {
     "cell": {"Lx_d": 10, "Ly_d": 10.6, "Lz_d": 10, "cells": [200, 212, 200], "d_over_h": 20,
              "mobile": 773, "plate": 98},
 }
-FIG5_STOKES = (0.0125, 20, 120)            # seed Fig. 5
+# seed Fig. 5: St 0.0125, 20 and 120, "one at each extreme of the viscous and inertial regimes
+# and an intermediate value": (eta_f / water, St) of the matrix (St 20 is also an edge point at
+# 100 x water; the matrix's own St 20 point is at 10 x water)
+FIG5_POINTS = ((1000, 0.0125), (10, 20), (10, 120))
 FIG3_POINTS = ((1000, 0.65), (10, 206.5))  # seed Fig. 3: K = 0.065 at eta_f 1000 and 10 x water
 REFERENCE_FRICTION = 0.15
 WATER = 1e-3
@@ -80,8 +83,9 @@ def fig5(summaries, outdir):
     (mu_f 0.15). Returns {points: [{case, St, strain window, relative rms of P and phi}], png}."""
     from . import plots
     series = []
-    for st in FIG5_STOKES:
-        hits = [s for s in summaries if _near(s.mean("St"), st) and _near(s.parameters["mu_f"], REFERENCE_FRICTION)]
+    for eta_ratio, st in FIG5_POINTS:
+        hits = [s for s in summaries if _near(s.mean("St"), st) and _near(s.parameters["eta_f"] / WATER, eta_ratio)
+                and _near(s.parameters["mu_f"], REFERENCE_FRICTION)]
         if not hits:
             continue
         s = hits[0]
@@ -390,6 +394,18 @@ def _fig5(R):
     for p in f["points"]:
         out.append("| {:g} | {:g} | {:.1f}-{:.1f} | {:.4f} | {:.5f} |".format(
             p["St"], p["etaRatio"], p["strainStart"], p["strainEnd"], p["P_relRms"], p["phi_relRms"]))
+    pts = sorted(f["points"], key=lambda p: p["St"])
+    if len(pts) >= 2:
+        lo, hi = pts[0], pts[-1]
+        falls = hi["phi_relRms"] < lo["phi_relRms"]
+        out.append(
+            "\nThe seed: the top plate fluctuates less at high St (a fluidised, sliding suspension) "
+            "than at St = 0.0125 (a rolling network coupling the plate to the pressure). Here the "
+            "plate position, φ, fluctuates {} at St = {:g} than at St = {:g} (relative rms {:.4f} "
+            "against {:.4f}). P on the bottom plate fluctuates {} at high St ({:.3f} against "
+            "{:.3f}), sampled every step: collisions there are impulses.".format(
+                "less" if falls else "more", hi["St"], lo["St"], hi["phi_relRms"], lo["phi_relRms"],
+                "more" if hi["P_relRms"] > lo["P_relRms"] else "less", hi["P_relRms"], lo["P_relRms"]))
     return "\n".join(out)
 
 
