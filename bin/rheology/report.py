@@ -409,6 +409,79 @@ def _fig5(R):
     return "\n".join(out)
 
 
+def _findings(R):
+    """Bullets comparing this solver with the seed, every number from R."""
+    out = []
+    g = _group(R, REFERENCE_FRICTION)
+    seed = _seed_row(REFERENCE_FRICTION)
+    if g:
+        pf, mk = g["phi_Kphi_fitted"], g["mu_Kmu"]
+        out.append(
+            "- **μ_f = {:g}.** α_φ fitted = {} (seed 0.1 imposed), a_φ = {} (seed {:g}); α_μ = {} "
+            "(seed {:g}), a_μ = {} (seed {:g}). φ_c = {} and μ_c = {} are below the seed's {} and {}."
+            .format(REFERENCE_FRICTION, _pm(pf["alpha_phi"], pf["alpha_phi_se"]),
+                    _pm(pf["a_phi"], pf["a_phi_se"]), seed["a_phi"],
+                    _pm(mk["alpha_mu"], mk["alpha_mu_se"]), seed["alpha_mu"],
+                    _pm(mk["a_mu"], mk["a_mu_se"]), seed["a_mu"],
+                    _pm(pf["phi_c"], pf["phi_c_se"]), _pm(mk["mu_c"], mk["mu_c_se"]),
+                    _pm(seed["phi_c"], seed["phi_c_se"]), _pm(seed["mu_c"], seed["mu_c_se"])))
+    ref = [p for p in R["points"] if _near(p["mu_f"], REFERENCE_FRICTION)]
+    dense = [p for p in ref if _f(p["K_phi"]) <= 0.0031]
+    loose = [p for p in ref if _f(p["K_phi"]) >= 0.064]
+    if dense and loose:
+        share = [_f(p["mu_t"]) / _f(p["mu"]) for p in dense]
+        share_loose = [_f(p["mu_t"]) / _f(p["mu"]) for p in loose]
+        out.append(
+            "- **The tangential part.** At K_φ ≤ 0.003 (μ_f = {:g}, {} points) μ_t/μ lies between "
+            "{:.3f} and {:.3f}, at K_φ ≥ 0.065 ({} points) between {:.3f} and {:.3f}{}. The seed "
+            "finds μ_t the most divergent part (Fig. 2b).".format(
+                REFERENCE_FRICTION, len(dense), min(share), max(share), len(loose), min(share_loose),
+                max(share_loose), ": the plates' shear stress is carried mostly by the normal contacts, μ_n"
+                if max(share + share_loose) < 0.5 else ""))
+    if ref and g:
+        chis = sorted(ref, key=lambda p: _f(p["slidingFraction"]))
+        trend = g["chi_trend_by_eta"]
+        rising = [f"{r['eta_f'] / WATER:g} η_w" for r in trend if r.get("rises_at_every_step")]
+        not_rising = [f"{r['eta_f'] / WATER:g} η_w" for r in trend if not r.get("rises_at_every_step")]
+        by_eta = sorted(g["chi_St_by_eta"], key=lambda r: -r["eta_f"])
+        cs = ", ".join("{:g} η_w: {}".format(r["eta_f"] / WATER, _pm(r["c"], r["c_se"])) for r in by_eta)
+        c_falls = all(_f(a["c"]) > _f(b["c"]) for a, b in zip(by_eta, by_eta[1:]))
+        out.append(
+            "- **χ.** The sliding fraction of the mobile-mobile contacts ranges over {:.2f} (St = {:g}) "
+            "to {:.2f} (St = {:g}) at μ_f = {:g}. It rises at every step in St at {}{}. The fitted c "
+            "of χ = cSt/(1 + cSt) per viscosity ({}) {}. The "
+            "seed's parameter-free form against St Δφ/φ_c (Fig. 4b) leaves an rms of {}. What counts as "
+            "sliding depends on the contact stiffness (benchmarks/longRun/README.md: χ changed with "
+            "T_c where φ and μ had converged).".format(
+                _f(chis[0]["slidingFraction"]), chis[0]["St"], _f(chis[-1]["slidingFraction"]),
+                chis[-1]["St"], REFERENCE_FRICTION, ", ".join(rising) or "no viscosity",
+                f"; not at {', '.join(not_rising)}" if not_rising else "", cs,
+                "put the transition at lower St for higher viscosity, as in the seed's Fig. 4a" if c_falls
+                else "do not order with the viscosity as in the seed's Fig. 4a",
+                _g(g["chi_jamming"].get("rms"))))
+    for variant, what in (("dh10", "Resolution (d/h = 10 against 6)"),
+                          ("seedCell", "Cell size (the seed's 10 × 10 d cell against 6 × 6 d)")):
+        rows = [r for r in R["check"] if r["variant"] == variant and r.get("dphi") is not None]
+        if not rows:
+            continue
+        within = sum(abs(_f(r["dphi"])) <= 2 * _f(r["dphi_stderr"]) for r in rows)
+        out.append("- **{}.** Δφ = {}; Δμ = {} (points at η_f = {} η_w); Δφ is within two standard errors "
+                   "at {} of {} points.".format(
+                       what, ", ".join(_pm(r["dphi"], r["dphi_stderr"]) for r in rows),
+                       ", ".join(_pm(r["dmu"], r["dmu_stderr"]) for r in rows),
+                       ", ".join(f"{r['etaRatio']:g}" for r in rows), within, len(rows)))
+    frictions = sorted(R["fits"]["groups"], key=lambda g: g["mu_f"])
+    if len(frictions) > 1:
+        pcs = ", ".join(_pm(g["phi_Kphi_fitted"]["phi_c"], g["phi_Kphi_fitted"]["phi_c_se"]) for g in frictions)
+        ams = ", ".join(_pm(g["mu_Kmu"]["alpha_mu"], g["mu_Kmu"]["alpha_mu_se"]) for g in frictions)
+        mfs = ", ".join(f"{g['mu_f']:g}" for g in frictions)
+        out.append(
+            "- **Friction** (μ_f = {}): φ_c = {} (the seed: falling with μ_f, 0.60, 0.58, 0.55); "
+            "α_μ = {} (the seed: falling, 0.029, 0.0156, 0.00875). μ_f 0.5 and 0.8 have {} points "
+            "each.".format(mfs, pcs, ams, "/".join(str(g["n_cases"]) for g in frictions[1:])))
+    return "\n".join(out)
+
+
 def write_page(results_json, page):
     """doc/results.md from results.json alone."""
     with open(results_json) as f:
@@ -489,8 +562,9 @@ and γ̇ (runSweep.py `contact_time`); the steady window found by the rheometry 
 
 {_check(R)}
 
-## What differs from the paper, and why
+## What agrees, what differs, and why
 
+{_findings(R)}
 - **Confinement and size.** The matrix runs on the tutorial cell, {_g(T.get('Lx'))} × {_g(T.get('Lz'))} d in
   the periodic directions with {_g(T.get('nMobile'), '{:.0f}')} mobile spheres, against the paper's
   {S['Lx_d']} × {S['Lz_d']} d and {S['mobile']}. The gap is a few diameters, so layering against the
@@ -500,8 +574,6 @@ and γ̇ (runSweep.py `contact_time`); the steady window found by the rheometry 
   the d/h = 10 rows of the check measure it.
 - **Strain per point.** Each point runs a fixed strain (runSweep `-strain`); the steady window is
   what is left after the rheometry's transient cut (column above). The paper's run length is not stated.
-- **φ_c.** This solver's φ_c at μ_f = {REFERENCE_FRICTION:g} with α_φ fitted is {_pm(pf.get('phi_c', math.nan), pf.get('phi_c_se', math.nan))}
-  against the paper's {_pm(seed0['phi_c'], seed0['phi_c_se'])}.
 - **Contact stiffness.** Each point's contact time is set so that the largest overlap stays near 1 % of
   d at its P (benchmarks/longRun/README.md measured φ and χ against the stiffness on the tutorial).
 """
