@@ -71,6 +71,15 @@ def _near(a, b, rel=1e-3):
     return abs(a - b) <= rel * max(abs(a), abs(b))
 
 
+def _find(summaries, eta_ratio, st, mu_f=REFERENCE_FRICTION):
+    """The sweep's case at (eta_f / water, St, mu_f), or None."""
+    for s in summaries:
+        if (_near(s.mean("St"), st) and _near(s.parameters["eta_f"] / WATER, eta_ratio)
+                and _near(s.parameters["mu_f"], mu_f)):
+            return s
+    return None
+
+
 def _case_key(s):
     p = s.parameters
     return {"case": s.case, "etaRatio": p["eta_f"] / WATER, "St": s.mean("St"),
@@ -84,11 +93,9 @@ def fig5(summaries, outdir):
     from . import plots
     series = []
     for eta_ratio, st in FIG5_POINTS:
-        hits = [s for s in summaries if _near(s.mean("St"), st) and _near(s.parameters["eta_f"] / WATER, eta_ratio)
-                and _near(s.parameters["mu_f"], REFERENCE_FRICTION)]
-        if not hits:
+        s = _find(summaries, eta_ratio, st)
+        if s is None:
             continue
-        s = hits[0]
         ser = io.load_rheology_dat(s.casedir, s.parameters.get("gammaDot"))
         w = (ser["strain"] >= s.window["strainStart"]) & (ser["strain"] <= s.window["strainEnd"])
         x, P, phi = ser["strain"][w], ser["P_bottom"][w], ser["phi"][w]
@@ -110,11 +117,9 @@ def fig3(summaries, outdir):
     from . import network
     out = []
     for eta_ratio, st in FIG3_POINTS:
-        hits = [s for s in summaries if _near(s.mean("St"), st) and _near(s.parameters["eta_f"] / WATER, eta_ratio)
-                and _near(s.parameters["mu_f"], REFERENCE_FRICTION)]
-        if not hits:
+        s = _find(summaries, eta_ratio, st)
+        if s is None:
             continue
-        s = hits[0]
         prefix = os.path.join(outdir, f"fig3_eta{eta_ratio:g}_St{st:g}")
         entry = {"case": s.case, "etaRatio": eta_ratio, "St": st, "K_phi": s.mean("K_phi")}
         try:
