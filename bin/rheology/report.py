@@ -515,8 +515,9 @@ bin/suspensionPost report tutorials/sweeps/viscousInertial -o doc   # doc/result
 
 Cost of the run behind this page: {cost['points']} points, the solver's wall time summed over
 them {_hours(cost['wallSeconds'])} (matrix {_hours(cost['matrixWallSeconds'])}, check
-{_hours(cost['checkWallSeconds'])}); every point ran on one rank, two at a time on the 2 cores,
-so the elapsed time was about half the sum, {_hours(cost['wallSeconds'] / 2)}.
+{_hours(cost['checkWallSeconds'])}). The sweep runs each point on one rank, two at a time on the
+2 cores, so the elapsed time is about half the sum, {_hours(cost['wallSeconds'] / 2)}. The wall
+times are the solver logs' ClockTime: on a shared machine they include the other jobs' load.
 
 ## The cell beside the paper's
 
