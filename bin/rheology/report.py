@@ -46,16 +46,23 @@ WATER = 1e-3
 # ----------------------------------------------------------------------------- cost
 def case_cost(casedir):
     """Wall seconds of the solver in a case (all its runs: log.suspensionFoam and the logs
-    of earlier runs kept as .previous), its cell count (log.blockMesh) and ranks."""
-    seconds = 0.0
+    of earlier runs kept as .previous), the largest overlap / d of the runs, its cell count
+    (log.blockMesh) and ranks."""
+    seconds, overlap = 0.0, math.nan
     for log in glob.glob(os.path.join(casedir, "log.suspensionFoam*")):
-        last = None
+        last = lastOverlap = None
         with open(log, errors="replace") as f:
             for line in f:
                 if line.startswith("ExecutionTime"):
                     last = line
+                elif "largest overlap/d" in line:
+                    lastOverlap = line
         m = re.search(r"ClockTime = ([0-9.eE+-]+)", last or "")
         seconds += float(m.group(1)) if m else 0.0
+        # 'particleSuspension: largest overlap/d X (run: Y)': Y, the largest of the run
+        m = re.search(r"\(run: ([0-9.eE+-]+)\)", lastOverlap or "")
+        if m:
+            overlap = float(m.group(1)) if math.isnan(overlap) else max(overlap, float(m.group(1)))
     cells = math.nan
     try:
         with open(os.path.join(casedir, "log.blockMesh"), errors="replace") as f:
@@ -64,7 +71,7 @@ def case_cost(casedir):
     except OSError:
         pass
     ranks = len(glob.glob(os.path.join(casedir, "processor*"))) or 1
-    return {"wallSeconds": seconds, "cells": cells, "ranks": ranks}
+    return {"wallSeconds": seconds, "maxOverlapOverD": overlap, "cells": cells, "ranks": ranks}
 
 
 def _near(a, b, rel=1e-3):
@@ -257,17 +264,17 @@ def _seed_row(mu_f):
 
 def _table_points(R):
     lines = ["| case | η_f/η_w | St | K_φ | φ | μ | μ_n | μ_t | μ_h | P_bottom/P | χ (sliding fraction) "
-             "| steady window (strain) | wall [s] |", "|---" * 13 + "|"]
+             "| steady window (strain) | largest overlap/d | wall [s] |", "|---" * 14 + "|"]
     for p in sorted(R["points"], key=lambda p: (p["mu_f"], -p["etaRatio"], p["St"])):
         P, P_se, P_imposed = _f(p.get("P_bottom")), _f(p.get("P_bottom_stderr")), _f(p.get("P_imposed"))
-        lines.append("| {} | {:g} | {:g} | {:.3g} | {} | {} | {} | {} | {} | {} | {} | {:.1f}-{:.1f}{} | {:.0f} |".format(
+        lines.append("| {} | {:g} | {:g} | {:.3g} | {} | {} | {} | {} | {} | {} | {} | {:.1f}-{:.1f}{} | {} | {:.0f} |".format(
             p["case"], p["etaRatio"], p["St"], p["K_phi"], _pm(p["phi"], p["phi_stderr"]),
             _pm(p["mu"], p["mu_stderr"]), _pm(p["mu_n"], p["mu_n_stderr"]),
             _pm(p["mu_t"], p["mu_t_stderr"]), _pm(p["mu_h"], p["mu_h_stderr"]),
             _pm(P / P_imposed, P_se / P_imposed) if P_imposed > 0 else "–",
             _pm(p["slidingFraction"], p["slidingFraction_stderr"]),
             _f(p["strainWindow"][0]), _f(p["strainWindow"][1]), " (top wall!)" if p["topWallFlagged"] else "",
-            p["wallSeconds"]))
+            _g(_f(p.get("maxOverlapOverD")), "{:.4f}"), p["wallSeconds"]))
     return "\n".join(lines)
 
 
@@ -464,6 +471,15 @@ def _findings(R):
                 "put the transition at lower St for higher viscosity, as in the seed's Fig. 4a" if c_falls
                 else "do not order with the viscosity as in the seed's Fig. 4a",
                 _g(g["chi_jamming"].get("rms"))))
+    over = [p for p in R["points"] if _f(p.get("maxOverlapOverD")) > 0.01]
+    if R["points"]:
+        out.append("- **Contact stiffness.** Each point's contact time holds a static load of 100 P d² at "
+                   "an overlap of 1 % of d (runSweep `contact_time`). The largest overlap of a run was "
+                   "above 1 % of d at {} of {} points (at most {:.4f} d){}.".format(
+                       len(over), len(R["points"]),
+                       max(_f(p.get("maxOverlapOverD")) for p in R["points"]),
+                       ": " + ", ".join(p["case"] for p in over) +
+                       " (collisions at high I go deeper than the static load)" if over else ""))
     for variant, what in (("dh10", "Resolution (d/h = 10 against 6)"),
                           ("seedCell", "Cell size (the seed's 10 × 10 d cell against 6 × 6 d)")):
         rows = [r for r in R["check"] if r["variant"] == variant and r.get("dphi") is not None]
@@ -580,8 +596,6 @@ and γ̇ (runSweep.py `contact_time`); the steady window found by the rheometry 
   the d/h = 10 rows of the check measure it.
 - **Strain per point.** Each point runs a fixed strain (runSweep `-strain`); the steady window is
   what is left after the rheometry's transient cut (column above). The paper's run length is not stated.
-- **Contact stiffness.** Each point's contact time is set so that the largest overlap stays near 1 % of
-  d at its P (benchmarks/longRun/README.md measured φ and χ against the stiffness on the tutorial).
 """
     with open(page, "w", encoding="utf-8") as f:
         f.write(text)

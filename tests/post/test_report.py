@@ -3,7 +3,8 @@
 A synthetic sweep (synth: 3 viscosities x 5 points at mu_f 0.15, with rheology.dat), one extra
 point at the seed's Fig. 5 St = 20, solver logs with known ClockTime and cell counts, and a
 cases_check/ with one point at d/h 10 whose phi is the matrix point's + 0.003. Asserts:
-* exit 0; results.json and results.md written; the cost is the sum of the logs' ClockTime;
+* exit 0; results.json and results.md written; the cost is the sum of the logs' ClockTime, the
+  largest overlap the run's of the last overlap line;
 * the check's dphi is 0.003 (to 1e-12), its dmu 0;
 * Table I's phi_c (alpha_phi fitted) on the page is the JSON's value, formatted;
 * Fig. 5 holds the St = 20 point with its PNG;
@@ -23,8 +24,10 @@ from rheology import fits
 
 def write_logs(casedir, clock, cells):
     with open(os.path.join(casedir, "log.suspensionFoam"), "w") as f:
-        f.write("Time = 0.1\nExecutionTime = 1 s  ClockTime = 1 s\n"
-                f"Time = 0.2\nExecutionTime = {clock - 1} s  ClockTime = {clock} s\nEnd\n")
+        f.write("Time = 0.1\nparticleSuspension: largest overlap/d 0.002 (run: 0.003), coupling explicit\n"
+                "ExecutionTime = 1 s  ClockTime = 1 s\n"
+                "Time = 0.2\nparticleSuspension: largest overlap/d 0.001 (run: 0.004), coupling explicit\n"
+                f"ExecutionTime = {clock - 1} s  ClockTime = {clock} s\nEnd\n")
     with open(os.path.join(casedir, "log.blockMesh"), "w") as f:
         f.write(f"Mesh stats\n    nPoints: 10\n    nCells: {cells}\n")
 
@@ -80,6 +83,7 @@ class Report(unittest.TestCase):
         self.assertEqual(R["cost"]["matrixWallSeconds"], 100.0 * len(self.names))
         self.assertEqual(R["cost"]["checkWallSeconds"], 700.0)
         self.assertEqual(R["cost"]["points"], len(self.names) + 1)
+        self.assertEqual({p["maxOverlapOverD"] for p in R["points"]}, {0.004})
 
     def test_check_difference(self):
         (row,) = self.results()["check"]
