@@ -4,7 +4,7 @@ A synthetic sweep (synth: 3 viscosities x 5 points at mu_f 0.15, with rheology.d
 point at the seed's Fig. 5 St = 20, solver logs with known ClockTime and cell counts, and a
 cases_check/ with one point at d/h 10 whose phi is the matrix point's + 0.003. Asserts:
 * exit 0; results.json and results.md written; the cost is the sum of the logs' ClockTime, the
-  largest overlap the run's of the last overlap line;
+  largest overlap the '(run: Y)' of the log's last overlap line;
 * the check's dphi is 0.003 (to 1e-12), its dmu 0;
 * Table I's phi_c (alpha_phi fitted) on the page is the JSON's value, formatted;
 * Fig. 5 holds the St = 20 point with its PNG;
