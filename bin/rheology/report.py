@@ -589,8 +589,8 @@ and γ̇ (runSweep.py `contact_time`); the steady window found by the rheometry 
 {_findings(R)}
 - **Confinement and size.** The matrix runs on the tutorial cell, {_g(T.get('Lx'))} × {_g(T.get('Lz'))} d in
   the periodic directions with {_g(T.get('nMobile'), '{:.0f}')} mobile spheres, against the paper's
-  {S['Lx_d']} × {S['Lz_d']} d and {S['mobile']}. The gap is a few diameters, so layering against the
-  porous plates is stronger than in the paper's cell; the size check above is the measure of it.
+  {S['Lx_d']} × {S['Lz_d']} d and {S['mobile']}, and its gap is a few diameters; the size check
+  above measures what that changes.
 - **Resolution.** d/h = {_g(T.get('cellsPerD'))} against the paper's {S['d_over_h']}: the lubrication
   below a cell is the DEM's model in both, but the resolved part of the near field is coarser here;
   the d/h = 10 rows of the check measure it.
