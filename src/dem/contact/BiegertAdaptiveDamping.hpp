@@ -77,16 +77,8 @@ struct BiegertAdaptiveDamping : DampingModelFor<HertzNormal> {
         requireNonNegative(r.label("rhoF"), d.rhoF);
         d.nuF = r.get("nuF", 0.0);
         requireNonNegative(r.label("nuF"), d.nuF);
-        const std::string floor = r.option("gravityFloor", "all");
-        if (floor == "all") d.floorEnduringOnly = false;
-        else if (floor == "enduring") d.floorEnduringOnly = true;
-        else inputError("option gravityFloor = '" + floor + "' of damping sub-model biegertAdaptive is unknown "
-                        "(known: all, enduring)");
-        const std::string inContact = r.option("hydrodynamicsInContact", "keep");
-        if (inContact == "keep") d.withholdInContact = false;
-        else if (inContact == "withhold") d.withholdInContact = true;
-        else inputError("option hydrodynamicsInContact = '" + inContact + "' of damping sub-model biegertAdaptive "
-                        "is unknown (known: keep, withhold)");
+        d.floorEnduringOnly = r.choice("gravityFloor", "all", {"all", "enduring"}) == 1;
+        d.withholdInContact = r.choice("hydrodynamicsInContact", "keep", {"keep", "withhold"}) == 1;
         if (!(d.uCrit > 0.0) && !(d.StCrit > 0.0 && d.rhoF > 0.0 && d.nuF > 0.0))
             inputError(r.label("uCrit"), d.uCrit, "must be > 0 (or give StCrit, rhoF and nuF > 0)");
         const double le = std::log(d.eDry);

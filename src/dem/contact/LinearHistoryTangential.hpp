@@ -183,11 +183,7 @@ inline LinearHistoryTangential LinearHistoryTangential::make(const SubModelSpec&
         inputError("option stiffness = '" + mode + "' of tangential sub-model linearHistory is unknown "
                    "(known: auto, b17, mindlin, constant)");
     }
-    const std::string slip = r.option("slip", "b17");
-    if (slip == "b17") t.slip = Slip::B17;
-    else if (slip == "liggghts") t.slip = Slip::Liggghts;
-    else inputError("option slip = '" + slip + "' of tangential sub-model linearHistory is unknown "
-                    "(known: b17, liggghts)");
+    t.slip = r.choice("slip", "b17", {"b17", "liggghts"}) == 0 ? Slip::B17 : Slip::Liggghts;
     return t;
 }
 

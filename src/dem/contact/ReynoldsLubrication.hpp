@@ -53,16 +53,8 @@ struct ReynoldsLubrication : LubricationModelBase {
         requirePositive(r.label("zetaMin"), l.zetaMin);
         if (l.cutoff < l.zetaMin)
             inputError(r.label("cutoff"), l.cutoff, "must be >= zetaMin = " + formatDouble(l.zetaMin));
-        const std::string integration = r.option("integration", "implicit");
-        if (integration == "implicit") l.implicitIntegration = true;
-        else if (integration == "explicit") l.implicitIntegration = false;
-        else inputError("option integration = '" + integration + "' of lubrication sub-model reynolds is unknown "
-                        "(known: implicit, explicit)");
-        const std::string part = r.option("part", "all");
-        if (part == "unresolved") l.resolvedAtCutoff = 1.0 / l.cutoff;
-        else if (part != "all")
-            inputError("option part = '" + part + "' of lubrication sub-model reynolds is unknown "
-                       "(known: all, unresolved)");
+        l.implicitIntegration = r.choice("integration", "implicit", {"implicit", "explicit"}) == 0;
+        if (r.choice("part", "all", {"all", "unresolved"}) == 1) l.resolvedAtCutoff = 1.0 / l.cutoff;
         return l;
     }
     double extraCutoff() const { return cutoff; }

@@ -54,6 +54,18 @@ std::string CoeffReader::option(const std::string& k, const std::string& def) co
     return it == spec_.options.end() ? def : it->second;
 }
 
+std::size_t CoeffReader::choice(const std::string& k, const std::string& def,
+                                const std::vector<std::string>& known) const
+{
+    const std::string v = option(k, def);
+    for (std::size_t i = 0; i < known.size(); ++i)
+        if (v == known[i]) return i;
+    std::string list;
+    for (const std::string& w : known) list += (list.empty() ? "" : ", ") + w;
+    inputError("option " + k + " = '" + v + "' of " + toString(cat_) + " sub-model " + spec_.name +
+               " is unknown (known: " + list + ")");
+}
+
 void CoeffReader::checkPoisson(const std::string& k, double nu) const
 {
     if (!(nu > -1.0 && nu < 0.5)) inputError(label(k), nu, "must be in (-1, 0.5)");

@@ -35,6 +35,9 @@ public:
     double get(const std::string& k, double def) const;
     double require(const std::string& k) const;
     std::string option(const std::string& k, const std::string& def) const;
+    // The index in `known` of option k (def when absent); any other value throws InputError
+    // "option k = 'v' of <category> sub-model <name> is unknown (known: a, b, ...)".
+    std::size_t choice(const std::string& k, const std::string& def, const std::vector<std::string>& known) const;
     std::string label(const std::string& k) const;   // "coefficient E of normal sub-model hertz"
     void checkPoisson(const std::string& k, double nu) const;       // nu in (-1, 0.5)
     void checkRestitution(const std::string& k, double e) const;    // e in (0, 1]
