@@ -17,30 +17,6 @@ constexpr double acceptedError = 1e-8;
 
 } // namespace
 
-ImplicitDamping::ImplicitDamping(const ImplicitDamping& o)
-{
-    *this = o;   // the solver cg_ stays default-constructed (see the header)
-}
-
-ImplicitDamping& ImplicitDamping::operator=(const ImplicitDamping& o)
-{
-    if (this != &o) {
-        pairs_ = o.pairs_;
-        particleDof_ = o.particleDof_;
-        groupDof_ = o.groupDof_;
-        dofMass_ = o.dofMass_;
-        ndof_ = o.ndof_;
-        triplets_ = o.triplets_;
-        A_ = o.A_;
-        rhs_ = o.rhs_;
-        u_ = o.u_;
-        force_ = o.force_;
-        iterations_ = o.iterations_;
-        error_ = o.error_;
-    }
-    return *this;
-}
-
 void ImplicitDamping::collectPairs(const ParticleStore& P, const NeighbourList& nl, const std::vector<Wall>& walls,
                                    const ReynoldsLubrication& lub)
 {
@@ -156,31 +132,79 @@ int ImplicitDamping::pairRow(const ParticleStore& P, const LubricatedPair& p, lo
     return m;
 }
 
-void ImplicitDamping::assembleMatrix(const ParticleStore& P, double tau, bool drag)
+// The operator's pieces for the current pairs, tau and drag: each pair's row, the diagonal part
+// M/tau + K and the Jacobi preconditioner 1/diag(M/tau + C + K).
+void ImplicitDamping::linearise(const ParticleStore& P, double tau, bool drag)
 {
-    triplets_.clear();
-    for (long d = 0; d < ndof_; ++d) triplets_.emplace_back(d, d, dofMass_[static_cast<std::size_t>(d)] / tau);
-    long col[6];
-    double b[6];
-    for (const LubricatedPair& p : pairs_) {
-        const int m = pairRow(P, p, col, b);
-        for (int r = 0; r < m; ++r)
-            for (int s = 0; s < m; ++s) triplets_.emplace_back(col[r], col[s], p.c * b[r] * b[s]);
-    }
+    massDrag_.resize(ndof_);
+    for (long d = 0; d < ndof_; ++d) massDrag_[d] = dofMass_[static_cast<std::size_t>(d)] / tau;
     // drag -Kt (v_i - v_ref): Kt on the diagonal of i's unknowns
     if (drag)
         for (std::size_t i = 0; i < P.size(); ++i) {
             if (!(P.dragKt[i] > 0.0)) continue;
             for (int a = 0; a < 3; ++a) {
                 const long d = dof(P, i, a);
-                if (d >= 0) triplets_.emplace_back(d, d, P.dragKt[i]);
+                if (d >= 0) massDrag_[d] += P.dragKt[i];
             }
         }
-    A_.resize(ndof_, ndof_);
-    A_.setFromTriplets(triplets_.begin(), triplets_.end());   // sums the duplicates
-    cg_.setTolerance(cgTolerance);
-    cg_.setMaxIterations(static_cast<Eigen::Index>(2 * ndof_ + 100));
-    cg_.compute(A_);
+    invDiagonal_ = massDrag_;
+    rows_.resize(pairs_.size());
+    for (std::size_t k = 0; k < pairs_.size(); ++k) {
+        PairRow& row = rows_[k];
+        row.m = pairRow(P, pairs_[k], row.col, row.b);
+        row.c = pairs_[k].c;
+        for (int r = 0; r < row.m; ++r) invDiagonal_[row.col[r]] += row.c * row.b[r] * row.b[r];
+    }
+    invDiagonal_ = invDiagonal_.cwiseInverse();
+}
+
+// y = (M/tau + K + sum_pairs c b b^T) x
+void ImplicitDamping::applyOperator(const Eigen::VectorXd& x, Eigen::VectorXd& y) const
+{
+    y = massDrag_.cwiseProduct(x);
+    for (const PairRow& row : rows_) {
+        double s = 0.0;
+        for (int r = 0; r < row.m; ++r) s += row.b[r] * x[row.col[r]];
+        s *= row.c;
+        for (int r = 0; r < row.m; ++r) y[row.col[r]] += s * row.b[r];
+    }
+}
+
+// Jacobi-preconditioned conjugate gradients on (M/tau + C + K) u = rhs from the guess in u_
+// (Saad 2003, Algorithm 9.1), stopped at |rhs - A u| <= cgTolerance |rhs|.
+void ImplicitDamping::conjugateGradients()
+{
+    const double rhsNorm2 = rhs_.squaredNorm();
+    iterations_ = 0;
+    error_ = 0.0;
+    if (rhsNorm2 == 0.0) {
+        u_.setZero();
+        return;
+    }
+    const double threshold = cgTolerance * cgTolerance * rhsNorm2;
+    applyOperator(u_, q_);
+    r_ = rhs_ - q_;
+    double r2 = r_.squaredNorm();
+    const long maxIterations = 2 * ndof_ + 100;
+    if (r2 > threshold) {
+        z_ = invDiagonal_.cwiseProduct(r_);
+        p_ = z_;
+        double rz = r_.dot(z_);
+        while (iterations_ < maxIterations) {
+            applyOperator(p_, q_);
+            const double alpha = rz / p_.dot(q_);
+            u_ += alpha * p_;
+            r_ -= alpha * q_;
+            ++iterations_;
+            r2 = r_.squaredNorm();
+            if (r2 <= threshold) break;
+            z_ = invDiagonal_.cwiseProduct(r_);
+            const double rzNew = r_.dot(z_);
+            p_ = z_ + (rzNew / rz) * p_;
+            rz = rzNew;
+        }
+    }
+    error_ = std::sqrt(r2 / rhsNorm2);
 }
 
 void ImplicitDamping::assembleRhs(const ParticleStore& P, const std::vector<RigidGroup>& groups,
@@ -188,15 +212,14 @@ void ImplicitDamping::assembleRhs(const ParticleStore& P, const std::vector<Rigi
 {
     rhs_.resize(ndof_);
     for (long d = 0; d < ndof_; ++d) rhs_[d] = dofMass_[static_cast<std::size_t>(d)] / tau * u_[d];
-    long col[6];
-    double b[6];
-    for (const LubricatedPair& p : pairs_) {
-        const int m = pairRow(P, p, col, b);
-        if (m == 0) continue;
+    for (std::size_t k = 0; k < pairs_.size(); ++k) {
+        const LubricatedPair& p = pairs_[k];
+        const PairRow& row = rows_[k];
+        if (row.m == 0) continue;
         const Vec3 vj = p.j >= 0 ? prescribedVelocity(P, groups, static_cast<std::size_t>(p.j))
                                  : walls[static_cast<std::size_t>(-1 - p.j)].velocity;
         const double kn = p.n.dot(prescribedVelocity(P, groups, p.i) - vj);
-        for (int r = 0; r < m; ++r) rhs_[col[r]] -= p.c * b[r] * kn;
+        for (int r = 0; r < row.m; ++r) rhs_[row.col[r]] -= p.c * row.b[r] * kn;
     }
     // drag: Kt (v_ref - k_i)
     if (drag)
@@ -213,11 +236,8 @@ void ImplicitDamping::assembleRhs(const ParticleStore& P, const std::vector<Rigi
 
 void ImplicitDamping::solveAndStore(ParticleStore& P, std::vector<RigidGroup>& groups)
 {
-    const Eigen::VectorXd guess = u_;   // the velocities after the half kick
-    u_ = cg_.solveWithGuess(rhs_, guess);
-    iterations_ = static_cast<int>(cg_.iterations());
-    error_ = cg_.error();
-    if (cg_.info() != Eigen::Success && !(error_ <= acceptedError))
+    conjugateGradients();   // from the velocities after the half kick (u_)
+    if (!(error_ <= acceptedError))
         throw std::runtime_error("libdem implicit lubrication/drag: conjugate gradients reached a relative "
                                  "residual of " + formatDouble(error_) + " after " +
                                  std::to_string(iterations_) + " iterations (" + std::to_string(ndof_) +
@@ -244,7 +264,7 @@ void ImplicitDamping::apply(ParticleStore& P, std::vector<RigidGroup>& groups, c
     if (pairs_.empty() && !drag) return;
     if (!reuseMatrix) {
         assignDofs(P, groups, drag);
-        if (ndof_ > 0) assembleMatrix(P, tau, drag);
+        if (ndof_ > 0) linearise(P, tau, drag);
     }
     if (ndof_ > 0) {
         gatherVelocities(P, groups);

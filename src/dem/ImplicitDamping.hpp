@@ -8,7 +8,9 @@
 // coefficients Kt; prescribed velocities (walls, prescribed/fixed group axes, the rotation of
 // freely rotating groups) enter the right-hand side. M/tau + C + K is symmetric positive
 // definite: solved with Jacobi-preconditioned conjugate gradients (physics.md "Lubrication
-// stiffness"; Hestenes & Stiefel 1952). The rotational drag Kr is a per-particle division.
+// stiffness"; Hestenes & Stiefel 1952), matrix-free: the operator is applied pair by pair from
+// each pair's row b (<= 6 unknowns), so that nothing is assembled or sorted per sub-step
+// (doc/dem.md "Cost"). The rotational drag Kr is a per-particle division.
 #pragma once
 
 #include "dem/contact/ContactLaw.hpp"
@@ -18,8 +20,7 @@
 #include "dem/RigidGroup.hpp"
 #include "dem/Wall.hpp"
 
-#include <Eigen/IterativeLinearSolvers>
-#include <Eigen/Sparse>
+#include <Eigen/Core>
 
 #include <vector>
 
@@ -34,16 +35,17 @@ struct LubricatedPair {
     double c = 0.0;              // resistance c_ij [N s/m]
 };
 
+// The generalised row of a lubricated pair: g_n = b.u + (prescribed part) over its <= 6
+// unknowns col[0..m).
+struct PairRow {
+    int m = 0;
+    long col[6] = {0, 0, 0, 0, 0, 0};
+    double b[6] = {0, 0, 0, 0, 0, 0};
+    double c = 0.0;
+};
+
 class ImplicitDamping {
 public:
-    ImplicitDamping() = default;
-    // A copy (a trial advance of a copied System, as the coupling iterations of the fluid
-    // side do) takes the pairs and the matrix but not the solver, which Eigen does not copy
-    // and which refers to the matrix it was given: every advance() assembles and factorises
-    // anew in its first call (reuseMatrix false), so the copy's solver is set before its use.
-    ImplicitDamping(const ImplicitDamping& o);
-    ImplicitDamping& operator=(const ImplicitDamping& o);
-
     // The lubricated pairs at the current positions (neighbour list + walls).
     void collectPairs(const ParticleStore& P, const NeighbourList& nl, const std::vector<Wall>& walls,
                       const ReynoldsLubrication& lub);
@@ -70,7 +72,9 @@ private:
     void assignDofs(const ParticleStore& P, const std::vector<RigidGroup>& groups, bool drag);
     void gatherVelocities(const ParticleStore& P, const std::vector<RigidGroup>& groups);
     int pairRow(const ParticleStore& P, const LubricatedPair& p, long* col, double* b) const;
-    void assembleMatrix(const ParticleStore& P, double tau, bool drag);
+    void linearise(const ParticleStore& P, double tau, bool drag);
+    void applyOperator(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
+    void conjugateGradients();
     void assembleRhs(const ParticleStore& P, const std::vector<RigidGroup>& groups, const std::vector<Wall>& walls,
                      double tau, bool drag);
     void solveAndStore(ParticleStore& P, std::vector<RigidGroup>& groups);
@@ -82,11 +86,11 @@ private:
     std::vector<long> particleDof_, groupDof_;
     std::vector<double> dofMass_;
     long ndof_ = 0;
-    std::vector<Eigen::Triplet<double>> triplets_;
-    Eigen::SparseMatrix<double> A_;
-    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
-                             Eigen::DiagonalPreconditioner<double>> cg_;
+    std::vector<PairRow> rows_;   // one per pair of pairs_, same order
+    Eigen::VectorXd massDrag_;    // M/tau + K: the diagonal part of the operator
+    Eigen::VectorXd invDiagonal_; // Jacobi preconditioner: 1/diag(M/tau + C + K)
     Eigen::VectorXd rhs_, u_;
+    Eigen::VectorXd r_, z_, p_, q_;   // conjugate-gradient work vectors
     std::vector<Vec3> force_;   // scratch: implicit force on each particle (torque of rotating groups)
     int iterations_ = 0;
     double error_ = 0.0;
