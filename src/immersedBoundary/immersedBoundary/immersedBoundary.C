@@ -28,9 +28,10 @@ Foam::immersedBoundary::immersedBoundary
     periodic_(mesh),
     levelSet_(),
     h_(Foam::cbrt(gMin(mesh.V().field()))),
-    cellReach_(mesh.nCells(), 0),
-    pointPhi_(mesh.nPoints(), 0),
-    pointStamp_(mesh.nPoints(), -1),
+    planes_(),
+    boxCells_(),
+    pointPhi_(),
+    pointStamp_(),
     stamp_(-1),
     particles_(),
     covers_(),
@@ -138,14 +139,15 @@ Foam::immersedBoundary::immersedBoundary
     const pointField& pts = mesh.points();
     const labelListList& cellPts = mesh.cellPoints();
     const vectorField& C = mesh.C();
-    forAll(cellReach_, celli)
+    scalarField cellReach(mesh.nCells(), 0);
+    forAll(cellReach, celli)
     {
         scalar r = 0;
         for (const label pointi : cellPts[celli])
         {
             r = max(r, mag(pts[pointi] - C[celli]));
         }
-        cellReach_[celli] = r;
+        cellReach[celli] = r;
     }
 
     const scalar hMin = Foam::cbrt(gMin(mesh.V().field()));
@@ -160,7 +162,8 @@ Foam::immersedBoundary::immersedBoundary
             << endl;
     }
 
-    buildBuckets();
+    buildBuckets(cellReach);
+    buildBoxCells();
 
     Info<< "immersedBoundary: cell size h = " << h_ << " m, periodic axes "
         << periodic_.periodic() << ", bounds " << periodic_.bounds() << endl;
@@ -226,8 +229,8 @@ void Foam::immersedBoundary::coverImage
     const ibParticle& particle = particles_[p];
     const scalar Rls = levelSet_.levelSetRadius(particle.radius, h_);
 
-    DynamicList<label> cells;
-    cellsNear(imageCentre, Rls, cells);
+    DynamicList<label> slots;
+    slotsNear(imageCentre, Rls, slots);
     if (stamp_ == labelMax)
     {
         pointStamp_ = -1;                   // (after 2^31 images)
@@ -237,26 +240,55 @@ void Foam::immersedBoundary::coverImage
 
     const pointField& pts = mesh_.points();
     const labelListList& cellPts = mesh_.cellPoints();
-    const vectorField& C = mesh_.C();
     // beyond this no cell reaches the level set (skips the square root)
     const scalar far2 = sqr(Rls + maxCellReach_);
 
-    for (const label celli : cells)
+    for (const label n : slots)
     {
-        const scalar d2 = magSqr(C[celli] - imageCentre);
+        const scalar d2 = magSqr(bucketCentres_[n] - imageCentre);
         if (d2 >= far2)
         {
             continue;
         }
         const scalar d = Foam::sqrt(d2);
         scalar alpha;
-        if (d - cellReach_[celli] >= Rls)
+        const label celli = bucketCells_[n];
+        if (d - bucketReach_[n] >= Rls)
         {
             continue;                       // wholly outside
         }
-        else if (d + cellReach_[celli] <= Rls)
+        else if (d + bucketReach_[n] <= Rls)
         {
             alpha = 1;                      // wholly inside
+        }
+        else if (boxCells_[n].order >= 0)
+        {
+            // the corners from the cell's two planes per axis: the squared
+            // coordinate differences, summed x + y + z as magSqr does
+            const boxCell& bc = boxCells_[n];
+            scalar dx2[2], dy2[2], dz2[2];
+            for (label s = 0; s < 2; ++s)
+            {
+                const scalar dx = planes_[0][bc.i + s] - imageCentre.x();
+                const scalar dy = planes_[1][bc.j + s] - imageCentre.y();
+                const scalar dz = planes_[2][bc.k + s] - imageCentre.z();
+                dx2[s] = dx*dx;
+                dy2[s] = dy*dy;
+                dz2[s] = dz*dz;
+            }
+            alpha = levelSetSolidFraction::cornerFraction
+            (
+                8,
+                [&](const label k)
+                {
+                    const label code = bc.order >> (3*k);
+                    return Foam::sqrt
+                    (
+                        dx2[code & 1] + dy2[(code >> 1) & 1]
+                      + dz2[(code >> 2) & 1]
+                    ) - Rls;
+                }
+            );
         }
         else
         {
@@ -277,10 +309,10 @@ void Foam::immersedBoundary::coverImage
                     return pointPhi_[pointi];
                 }
             );
-            if (alpha <= 0)
-            {
-                continue;
-            }
+        }
+        if (alpha <= 0)
+        {
+            continue;
         }
         covers_[p].append(cover{celli, alpha, imageCentre});
     }

@@ -107,6 +107,16 @@ private:
         point imageCentre;
     };
 
+    //- An axis-aligned box cell: its lower corner on planes (i, j, k) of
+    //  planes_, the upper one on (i + 1, j + 1, k + 1); bits 3n..3n+2 of
+    //  order say which of the two coordinates (x, y, z) the n-th point of
+    //  cellPoints has. order -1: not a box cell (corners from the points).
+    struct boxCell
+    {
+        label i, j, k;
+        label order;
+    };
+
     // Private data
 
         const fvMesh& mesh_;
@@ -115,7 +125,10 @@ private:
         // grid of buckets (side 2h), CSR storage. A particle's candidate
         // cells are the cells of the buckets its box overlaps (grown by the
         // largest cell reach): no per-query geometry, cost proportional to
-        // the cells near the particle.
+        // the cells near the particle. What coverImage reads of a
+        // candidate is stored in the buckets' order (slot n of
+        // bucketCells_), so that it streams through memory instead of
+        // reading the mesh's cell arrays at scattered labels.
 
             point bucketOrigin_;
             scalar bucketSize_;
@@ -123,6 +136,11 @@ private:
             labelList bucketStart_;
             labelList bucketCells_;
             scalar maxCellReach_;
+
+            //- Per slot: the cell's centre and its largest centre-corner
+            //  distance (reach)
+            pointField bucketCentres_;
+            scalarField bucketReach_;
 
             //- Bounding box of this rank's cells (their centres grown by
             //  the largest cell reach)
@@ -139,12 +157,16 @@ private:
         //  a restart compares bit for bit.
         scalar h_;
 
-        //- Largest distance from each cell centre to its corners
-        scalarField cellReach_;
+        //- The mesh's distinct point coordinates per axis, sorted, and per
+        //  bucket slot the cell as a box on them (buildBoxCells,
+        //  immersedBoundaryBoxCells.C)
+        FixedList<scalarList, 3> planes_;
+        List<boxCell> boxCells_;
 
-        //- Scratch of coverImage: signed distance of a mesh point to the
-        //  level set of the current image, valid where pointStamp_ equals
-        //  stamp_ (one count per image, so nothing is reset)
+        //- Scratch of coverImage for cells that are not boxes: signed
+        //  distance of a mesh point to the level set of the current image,
+        //  valid where pointStamp_ equals stamp_ (one count per image, so
+        //  nothing is reset); sized only where such cells exist
         scalarField pointPhi_;
         labelList pointStamp_;
         label stamp_;
@@ -248,17 +270,21 @@ private:
 
     // Private member functions
 
-        //- Bin the local cells into buckets
-        void buildBuckets();
+        //- Bin the local cells into buckets (cellReach: the largest
+        //  distance from each cell centre to its corners)
+        void buildBuckets(const scalarField& cellReach);
 
-        //- Local cells that may touch the sphere (centre, radius): a
-        //  superset of those whose centre lies within radius + the
-        //  largest cell reach of its centre
-        void cellsNear
+        //- Find the axis-aligned box cells (immersedBoundaryBoxCells.C)
+        void buildBoxCells();
+
+        //- Bucket slots (into bucketCells_) of the local cells that may
+        //  touch the sphere (centre, radius): a superset of those whose
+        //  centre lies within radius + the largest cell reach of its centre
+        void slotsNear
         (
             const point& centre,
             const scalar radius,
-            DynamicList<label>& cells
+            DynamicList<label>& slots
         ) const;
 
         //- Cells of one image of one particle, appended to covers_[p]

@@ -12,10 +12,10 @@ Description
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::immersedBoundary::buildBuckets()
+void Foam::immersedBoundary::buildBuckets(const scalarField& cellReach)
 {
     const vectorField& C = mesh_.C();
-    maxCellReach_ = cellReach_.size() ? max(cellReach_) : 0;
+    maxCellReach_ = cellReach.size() ? max(cellReach) : 0;
     bucketSize_ = 2*h_;
 
     boundBox bb(C, false);          // local cell centres
@@ -47,7 +47,10 @@ void Foam::immersedBoundary::buildBuckets()
                 nBuckets_[d] - 1
             );
         }
-        return (idx[0]*nBuckets_[1] + idx[1])*nBuckets_[2] + idx[2];
+        // x fastest, as blockMesh numbers the cells: a particle's
+        // candidates then come in nearly ascending cell order, and every
+        // later loop over its covers reads the cell fields in that order
+        return (idx[2]*nBuckets_[1] + idx[1])*nBuckets_[0] + idx[0];
     };
 
     // Counting sort of the cells by bucket (CSR)
@@ -67,21 +70,28 @@ void Foam::immersedBoundary::buildBuckets()
     {
         bucketCells_[fill[bucketOf(C[celli])]++] = celli;
     }
+    bucketCentres_.setSize(C.size());
+    bucketReach_.setSize(C.size());
+    forAll(bucketCells_, n)
+    {
+        bucketCentres_[n] = C[bucketCells_[n]];
+        bucketReach_[n] = cellReach[bucketCells_[n]];
+    }
 }
 
 
-void Foam::immersedBoundary::cellsNear
+void Foam::immersedBoundary::slotsNear
 (
     const point& centre,
     const scalar radius,
-    DynamicList<label>& cells
+    DynamicList<label>& slots
 ) const
 {
     // A cell can touch the sphere only if its centre lies within
     // radius + maxCellReach of the sphere's centre: the buckets of the
     // bounding cube, less those whose box of centres lies wholly farther
     // (about half of the cube's at d/h = 8: its corners)
-    cells.clear();
+    slots.clear();
     const scalar reach = radius + maxCellReach_;
     const scalar reach2 = sqr(reach);
     label i0[3], i1[3];
@@ -105,26 +115,26 @@ void Foam::immersedBoundary::cellsNear
             x < lo ? lo - x : (x > lo + bucketSize_ ? x - lo - bucketSize_ : 0);
         return g*g;
     };
-    for (label i = i0[0]; i <= i1[0]; ++i)
+    for (label k = i0[2]; k <= i1[2]; ++k)
     {
-        const scalar gi = gap2(0, i);
+        const scalar gk = gap2(2, k);
         for (label j = i0[1]; j <= i1[1]; ++j)
         {
-            const scalar gij = gi + gap2(1, j);
-            if (gij >= reach2)
+            const scalar gjk = gk + gap2(1, j);
+            if (gjk >= reach2)
             {
                 continue;
             }
-            for (label k = i0[2]; k <= i1[2]; ++k)
+            for (label i = i0[0]; i <= i1[0]; ++i)
             {
-                if (gij + gap2(2, k) >= reach2)
+                if (gjk + gap2(0, i) >= reach2)
                 {
                     continue;
                 }
-                const label bkt = (i*nBuckets_[1] + j)*nBuckets_[2] + k;
+                const label bkt = (k*nBuckets_[1] + j)*nBuckets_[0] + i;
                 for (label n = bucketStart_[bkt]; n < bucketStart_[bkt + 1]; ++n)
                 {
-                    cells.append(bucketCells_[n]);
+                    slots.append(n);
                 }
             }
         }
