@@ -35,6 +35,7 @@ Foam::immersedBoundary::immersedBoundary
     stamp_(-1),
     particles_(),
     covers_(),
+    imageCentres_(),
     solidCells_(),
     alphaSum_(mesh.nCells(), 0),
     alphaS_
@@ -231,6 +232,8 @@ void Foam::immersedBoundary::coverImage
 
     DynamicList<label> slots;
     slotsNear(imageCentre, Rls, slots);
+    const label image = imageCentres_[p].size();
+    imageCentres_[p].append(imageCentre);
     if (stamp_ == labelMax)
     {
         pointStamp_ = -1;                   // (after 2^31 images)
@@ -314,7 +317,7 @@ void Foam::immersedBoundary::coverImage
         {
             continue;
         }
-        covers_[p].append(cover{celli, alpha, imageCentre});
+        covers_[p].append(cover{celli, image, alpha});
     }
 }
 
@@ -343,6 +346,7 @@ void Foam::immersedBoundary::update(const UList<ibParticle>& particles)
     }
     particles_ = particles;
     covers_.setSize(particles_.size());
+    imageCentres_.setSize(particles_.size());
 
     const scalar cpuStart = threadCpuSeconds();
 
@@ -356,6 +360,7 @@ void Foam::immersedBoundary::update(const UList<ibParticle>& particles)
     forAll(particles_, p)
     {
         covers_[p].clear();
+        imageCentres_[p].clear();
         const scalar R = particles_[p].radius;
         periodic_.images(particles_[p].centre, R, 2*h_, images);
         const vector reach(vector::uniform(R + 2*h_ + maxCellReach_));
@@ -413,7 +418,12 @@ void Foam::immersedBoundary::setTargetField()
         for (const cover& cv : covers_[p])
         {
             Utarget_[cv.cell] +=
-                cv.alpha*particles_[p].rigidVelocity(C[cv.cell], cv.imageCentre);
+                cv.alpha
+               *particles_[p].rigidVelocity
+                (
+                    C[cv.cell],
+                    imageCentres_[p][cv.image]
+                );
         }
     }
     for (const label celli : solidCells_)
@@ -461,7 +471,7 @@ void Foam::immersedBoundary::innerMomenta
         {
             const vector& u = U[cv.cell];
             sums[2*p] += cv.alpha*V[cv.cell]*u;
-            sums[2*p + 1] += cv.alpha*V[cv.cell]*((C[cv.cell] - cv.imageCentre) ^ u);
+            sums[2*p + 1] += cv.alpha*V[cv.cell]*((C[cv.cell] - imageCentres_[p][cv.image]) ^ u);
         }
     }
     reduce(sums, sumOp<vectorField>());
@@ -531,7 +541,7 @@ void Foam::immersedBoundary::couplingCoefficients(const fvVectorMatrix& UEqn)
             {
                 continue;
             }
-            const vector ri = C[i] - cv.imageCentre;
+            const vector ri = C[i] - imageCentres_[p][cv.image];
             const scalar diag = V[i]*A[i]*wi - rDeltaT*cv.alpha*V[i];
             scalar kt = diag;
             tensor kr = diag*((ri & ri)*I - (ri*ri));
@@ -551,7 +561,7 @@ void Foam::immersedBoundary::couplingCoefficients(const fvVectorMatrix& UEqn)
                 const scalar a = isOwner ? upper[facei] : lower[facei];
                 const scalar wn = cvs[kn].alpha/alphaSum_[nb];
                 const scalar c = a*alphaForcing_[nb]*wn;
-                const vector rn = C[nb] - cvs[kn].imageCentre;
+                const vector rn = C[nb] - imageCentres_[p][cvs[kn].image];
                 kt += c;
                 kr += c*((ri & rn)*I - (rn*ri));
             }

@@ -99,12 +99,14 @@ public:
 
 private:
 
-    //- One cell covered (partly) by one particle image
+    //- One cell covered (partly) by one particle image: the image is an
+    //  index into imageCentres_[p] (16 bytes, not 40 with the centre in
+    //  it: every per-particle loop streams through the covers)
     struct cover
     {
         label cell;
+        label image;
         scalar alpha;
-        point imageCentre;
     };
 
     //- An axis-aligned box cell: its lower corner on planes (i, j, k) of
@@ -176,6 +178,10 @@ private:
 
         //- Cells covered by each particle (local cells only)
         List<DynamicList<cover>> covers_;
+
+        //- Centres of the periodic images of each particle that cover
+        //  local cells (cover::image indexes them)
+        List<DynamicList<point>> imageCentres_;
 
         //- Cells with a non-zero solid fraction
         DynamicList<label> solidCells_;

@@ -40,7 +40,7 @@ Foam::immersedBoundary::hydrodynamicLoads
         for (const cover& cv : covers_[p])
         {
             const label celli = cv.cell;
-            const vector r = C[celli] - cv.imageCentre;
+            const vector r = C[celli] - imageCentres_[p][cv.image];
             const scalar w = cv.alpha/alphaSum_[celli];
             const vector f = forcing_[celli];
             Ff -= w*V[celli]*f;
