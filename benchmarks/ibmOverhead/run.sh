@@ -9,16 +9,22 @@
 # Both solvers start from the same developed flow: suspensionFoam first runs
 # WARM steps from rest (the start-up solves from a fluid at rest are not
 # representative), and every timed run continues from that state (U, p,
-# wall velocities; suspensionFoam also its particle restart state). Medians
-# over the STEPS timed steps after the first one. Writes results.json and
-# the stage breakdown that suspensionFoam prints at the end.
+# wall velocities; suspensionFoam also its particle restart state). The
+# time per step is the mean CPU time over the STEPS timed steps after the
+# first one. The runs are repeated REPS times (default 5), the two solvers
+# back to back in each repetition (alternating which goes first), and the
+# median of the per-repetition ratios is reported (this VM's speed drifts
+# by up to 25 % between minutes, so one run of each is no comparison). Writes
+# results.json and the stage breakdown that suspensionFoam prints at the
+# end.
 #
 # Same pressure solver in both (the tutorial's fvSolution, FFTPCG; its
 # controlDict loads libfftPoisson for pimpleFoam too), and the same memory
 # allocator settings: suspensionFoam keeps large blocks on the heap
 # (keepFreedMemory.H, mallopt); pimpleFoam gets the same through glibc's
 # environment variables, so the ratio is the particles' cost alone.
-#   ./run.sh [STEPS [WARM]]   (defaults 12 and 20)
+#   REPS=5 ITERS_U=2 ITERS_P=1 ITERS_PFINAL=4 ./run.sh [STEPS [WARM]]
+#   (defaults; STEPS 12, WARM 20; ITERS_U=0: tolerance-driven iterations)
 #------------------------------------------------------------------------------
 set -eo pipefail
 cd "$(dirname "$0")"
@@ -26,6 +32,7 @@ here=$(pwd -P)
 . "$here/../../etc/bashrc"
 steps=${1:-12}
 warm=${2:-20}
+reps=${REPS:-5}
 dt=6e-5
 work="$here/work"
 rm -rf "$work"; mkdir -p "$work"
@@ -38,15 +45,35 @@ base="$work/base"
   suspensionFoam > log.warmUp 2>&1
   rm -rf 0
   foamDictionary -entry endTime -set "$(awk "BEGIN{print ($warm + $steps + 1)*$dt}")" system/controlDict > /dev/null
-  foamDictionary -entry writeInterval -set 100000 system/controlDict > /dev/null ) \
+  foamDictionary -entry writeInterval -set 100000 system/controlDict > /dev/null
+  # Equal linear-solver work in both: without the particles pimpleFoam's
+  # momentum residuals are larger (3 BiCGStab iterations per component
+  # against suspensionFoam's 1 on this flow), so the tolerances alone would
+  # time two different amounts of solver work. The timed runs do
+  # ITERS_U iterations per U component and ITERS_P + ITERS_PFINAL FFTPCG
+  # iterations per step in both (ITERS_U=0 keeps the tolerances).
+  if [ "${ITERS_U:-2}" != 0 ]
+  then
+      for e in 'solvers/"(U|UFinal)"/minIter' 'solvers/"(U|UFinal)"/maxIter'
+      do foamDictionary -entry "$e" -add "${ITERS_U:-2}" system/fvSolution > /dev/null; done
+      for e in solvers/p/minIter solvers/p/maxIter
+      do foamDictionary -entry "$e" -add "${ITERS_P:-1}" system/fvSolution > /dev/null; done
+      for e in solvers/pFinal/minIter solvers/pFinal/maxIter
+      do foamDictionary -entry "$e" -add "${ITERS_PFINAL:-4}" system/fvSolution > /dev/null; done
+  fi ) \
     || { echo "warm-up failed: see $base/log.*"; exit 1; }
 echo "warm-up: $warm steps done"
 
-for solver in pimpleFoam suspensionFoam
+for rep in $(seq 1 "$reps")
 do
-    for np in 1 2
+  for np in 1 2
+  do
+    # ABBA: the solver that runs first alternates between repetitions
+    order="pimpleFoam suspensionFoam"
+    [ $((rep % 2)) = 0 ] && order="suspensionFoam pimpleFoam"
+    for solver in $order
     do
-        run="$work/${solver}_np$np"
+        run="$work/${solver}_np${np}_r$rep"
         cp -r "$base" "$run"
         ( cd "$run"
           # pimpleFoam: the same flow field and wall velocities, no particles
@@ -62,18 +89,21 @@ do
               foamDictionary -entry coeffs -set "{ n (2 1 1); }" system/decomposeParDict > /dev/null
               decomposePar > log.decomposePar 2>&1
               mpirun -x MALLOC_MMAP_MAX_ -x MALLOC_TRIM_THRESHOLD_ -np 2 $solver -parallel < /dev/null > log.run 2>&1
-          fi ) || { echo "$solver np$np failed: see $run/log.run"; exit 1; }
-        echo "$solver np$np: done"
+          fi
+          rm -rf processor* 0.00* ) || { echo "$solver np$np failed: see $run/log.run"; exit 1; }
+        echo "repetition $rep, $solver np$np: done"
     done
+  done
 done
 
-/usr/bin/python3 - "$work" <<'PY'
+/usr/bin/python3 - "$work" "$reps" <<'PY'
 import json, os, re, statistics, sys
 work = sys.argv[1]
 def per_step(log):
+    # ExecutionTime is CPU time in clock ticks (10 ms): a single step's difference is quantised
+    # to 3 % of a 2-rank step, so the mean over the steps after the first (set-up) is taken
     t = [float(x) for x in re.findall(r"^ExecutionTime = ([0-9.eE+-]+) s", open(log).read(), re.M)]
-    d = [b - a for a, b in zip(t, t[1:])]      # the first step (set-up) is dropped
-    return statistics.median(d), len(d)
+    return (t[-1] - t[0]) / (len(t) - 1), len(t) - 1
 def p_iterations(log):
     return sum(int(n) for n in re.findall(r"Solving for p, .*No Iterations (\d+)", open(log).read()))
 cells = int(re.search(r"nCells:\s+(\d+)", open(os.path.join(work, "base", "log.blockMesh")).read()).group(1))
@@ -82,20 +112,39 @@ particles = sum(1 for l in open(os.path.join(work, "base", "constant", "shearCel
 runs = {}
 for np_ in (1, 2):
     key = "serial" if np_ == 1 else "np2"
-    p, n1 = per_step(os.path.join(work, f"pimpleFoam_np{np_}", "log.run"))
-    s, n2 = per_step(os.path.join(work, f"suspensionFoam_np{np_}", "log.run"))
-    runs[key] = {"pimpleFoam": p, "suspensionFoam": s, "ratio": s / p, "timedSteps": min(n1, n2),
-                 "pressureIterations": {sv: p_iterations(os.path.join(work, f"{sv}_np{np_}", "log.run"))
-                                        for sv in ("pimpleFoam", "suspensionFoam")}}
-    print(f"{key}: pimpleFoam {p:.3f} s/step, suspensionFoam {s:.3f} s/step, ratio {s / p:.3f}")
-    log = open(os.path.join(work, f"suspensionFoam_np{np_}", "log.run")).read()
+    reps = []
+    for rep in range(1, int(sys.argv[2]) + 1):
+        case = {sv: os.path.join(work, f"{sv}_np{np_}_r{rep}", "log.run") for sv in ("pimpleFoam", "suspensionFoam")}
+        p, n1 = per_step(case["pimpleFoam"])
+        s, n2 = per_step(case["suspensionFoam"])
+        reps.append({"pimpleFoam": p, "suspensionFoam": s, "ratio": s / p, "timedSteps": min(n1, n2),
+                     "pressureIterations": {sv: p_iterations(case[sv]) for sv in case}, "log": case["suspensionFoam"]})
+    p = statistics.median(r["pimpleFoam"] for r in reps)
+    s = statistics.median(r["suspensionFoam"] for r in reps)
+    ratio = statistics.median(r["ratio"] for r in reps)
+    runs[key] = {"pimpleFoam": p, "suspensionFoam": s, "ratio": ratio,
+                 "ratioPerRepetition": [r["ratio"] for r in reps], "timedSteps": reps[0]["timedSteps"],
+                 "pressureIterations": reps[0]["pressureIterations"],
+                 "repetitions": [{k: v for k, v in r.items() if k != "log"} for r in reps]}
+    each = ", ".join("%.3f" % r["ratio"] for r in reps)
+    print(f"{key}: pimpleFoam {p:.3f} s/step, suspensionFoam {s:.3f} s/step (medians), ratio {ratio:.3f} "
+          f"(per repetition: {each})")
+    # stage breakdown of the repetition with the median suspensionFoam step
+    mid = sorted(reps, key=lambda r: r["suspensionFoam"])[len(reps) // 2]
+    log = open(mid["log"]).read()
     stages = log[log.rfind("Wall time per step"):log.rfind("End")]
     runs[key]["suspensionFoamStages"] = {
         m.group(1).strip(): float(m.group(2))
         for m in re.finditer(r"^\s+([a-zA-Z][^:]+): ([0-9.eE+-]+) s/step", stages, re.M)}
+    g = re.search(r"min ([0-9.eE+-]+) mean ([0-9.eE+-]+) max ([0-9.eE+-]+) s over", stages)
+    if g:
+        runs[key]["geometryCpuSecondsPerStepMax"] = float(g.group(3))
     print("  suspensionFoam " + stages.strip().replace("\n", "\n  "))
 pSolver = re.search(r"^\s*p\s*\{\s*solver\s+(\w+)", open(os.path.join(work, "base", "system", "fvSolution")).read(), re.M)
+iters = os.environ.get("ITERS_U", "2")
 out = {"cells": cells, "particles": particles, "runs": runs,
+       "fixedIterations": None if iters == "0" else {"U": int(iters), "p": int(os.environ.get("ITERS_P", "1")),
+                                                    "pFinal": int(os.environ.get("ITERS_PFINAL", "4"))},
        "pressureSolver": pSolver.group(1) if pSolver else None,
        "allocator": "glibc, no mmap for large blocks, no trimming, in both solvers",
        "loadAverage": open("/proc/loadavg").read().split()[:3]}
