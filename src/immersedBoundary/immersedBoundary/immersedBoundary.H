@@ -159,8 +159,9 @@ private:
         //  a restart compares bit for bit.
         scalar h_;
 
-        //- The mesh's distinct point coordinates per axis, sorted, and per
-        //  bucket slot the cell as a box on them (buildBoxCells,
+        //- The mesh's point coordinates per axis, sorted and merged where
+        //  they differ by less than 1e-9 h (the planes), and per bucket
+        //  slot the cell as a box on them (buildBoxCells,
         //  immersedBoundaryBoxCells.C)
         FixedList<scalarList, 3> planes_;
         List<boxCell> boxCells_;
