@@ -52,14 +52,16 @@ base="$work/base"
   # time two different amounts of solver work. The timed runs do
   # ITERS_U iterations per U component and ITERS_P + ITERS_PFINAL FFTPCG
   # iterations per step in both (ITERS_U=0 keeps the tolerances).
+  # fixIterations SOLVER N: minIter = maxIter = N for fvSolution's solvers/SOLVER
+  fixIterations() {
+      for k in minIter maxIter
+      do foamDictionary -entry "solvers/$1/$k" -add "$2" system/fvSolution > /dev/null; done
+  }
   if [ "${ITERS_U:-2}" != 0 ]
   then
-      for e in 'solvers/"(U|UFinal)"/minIter' 'solvers/"(U|UFinal)"/maxIter'
-      do foamDictionary -entry "$e" -add "${ITERS_U:-2}" system/fvSolution > /dev/null; done
-      for e in solvers/p/minIter solvers/p/maxIter
-      do foamDictionary -entry "$e" -add "${ITERS_P:-1}" system/fvSolution > /dev/null; done
-      for e in solvers/pFinal/minIter solvers/pFinal/maxIter
-      do foamDictionary -entry "$e" -add "${ITERS_PFINAL:-4}" system/fvSolution > /dev/null; done
+      fixIterations '"(U|UFinal)"' "${ITERS_U:-2}"
+      fixIterations p "${ITERS_P:-1}"
+      fixIterations pFinal "${ITERS_PFINAL:-4}"
   fi ) \
     || { echo "warm-up failed: see $base/log.*"; exit 1; }
 echo "warm-up: $warm steps done"
