@@ -14,6 +14,14 @@ add_test(NAME validation.shearRotation
 # Two spheres across processor and cyclic boundaries: 2 ranks == serial
 add_test(NAME validation.parallelPeriodic
          COMMAND ${run} ${work}/parallelPeriodic parallelPeriodic -steps 100)
+# The x-z split of the shear-cell tutorials on 4 ranks, (2 1 2): sphere 0
+# where the x and z cuts meet. With the linear solvers converged to round-off
+# (1e-17) the trajectories equal the serial ones to 1e-10 (measured 4e-12;
+# at the default 1e-14 the solvers' decomposition-dependent remainder gives
+# 1e-8)
+add_test(NAME validation.parallelPeriodic.xzSplit
+         COMMAND ${run} ${work}/parallelPeriodicXZ parallelPeriodic -steps 100
+                 -decomposition "(2 1 2)" -solverTolerance 1e-17 -trajectoryTolerance 1e-10)
 
 # Stokes drag in a simple-cubic array vs Zick & Homsy (1982), c = 0.027 and
 # 0.125, within 5 %, at d/h = 8 (the tutorial's default is 10; the forcing
@@ -65,4 +73,5 @@ set_tests_properties(validation.densityRatioOne validation.shearRotation
     validation.zickHomsy.viscousNumber1000 validation.shearRotation.largeStep
     validation.sphereDecay validation.wetCollision validation.wetCollision.setupB
     PROPERTIES TIMEOUT 600)
-set_tests_properties(validation.parallelPeriodic PROPERTIES TIMEOUT 600 PROCESSORS 2)
+set_tests_properties(validation.parallelPeriodic validation.parallelPeriodic.xzSplit
+    PROPERTIES TIMEOUT 600 PROCESSORS 2)

@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Serial vs 2-rank trajectories -> validation.json (see Allrun)."""
+"""Serial vs parallel trajectories -> validation.json (see Allrun).
+   evaluate.py [TRAJECTORY_TOLERANCE]   (positions and velocities, default 1e-8)"""
 import os
 import sys
 
@@ -8,6 +9,7 @@ import numpy as np  # noqa: E402
 from foamFields import read_series  # noqa: E402
 import validation  # noqa: E402
 
+trajectoryTolerance = float(sys.argv[1]) if len(sys.argv) > 1 else 1e-8
 records = []
 for pid in (0, 1):
     name = f"postProcessing/particleSeries/particle_{pid}.dat"
@@ -17,10 +19,11 @@ for pid in (0, 1):
         print(f"FAIL: {name}: serial {a.shape} vs parallel {b.shape}")
         sys.exit(1)
     moved = np.linalg.norm(a[-1, 1:4] - a[0, 1:4])
-    # The trajectory (position, velocity) must match to 1e-8; spin and
-    # force are smaller, noisier quantities (the linear solvers converge to
-    # 1e-14 along different paths on 1 and 2 ranks): 1e-6.
-    for group, tol in (("pos", 1e-8), ("u", 1e-8), ("omega", 1e-6), ("Fh", 1e-6)):
+    # The trajectory (position, velocity) must match to the tolerance (1e-8
+    # by default); spin and force are smaller, noisier quantities (the linear
+    # solvers converge to 1e-14 along different paths on 1 and 2 ranks): 1e-6.
+    for group, tol in (("pos", trajectoryTolerance), ("u", trajectoryTolerance),
+                       ("omega", 1e-6), ("Fh", 1e-6)):
         idx = [cols.index(f"{group}_{c}") for c in "xyz"]
         scale = np.max(np.abs(a[:, idx]))
         err = np.max(np.abs(a[:, idx] - b[:, idx])) / scale
