@@ -16,7 +16,7 @@ add_test(NAME validation.parallelPeriodic
          COMMAND ${run} ${work}/parallelPeriodic parallelPeriodic -steps 100)
 # The x-z split of the shear-cell tutorials on 4 ranks, (2 1 2): sphere 0
 # where the x and z cuts meet. With the linear solvers converged to round-off
-# (1e-17) the trajectories equal the serial ones to 1e-10 (measured 4e-12;
+# (1e-17) the trajectories equal the serial ones to 1e-10 (measured 6.5e-12;
 # at the default 1e-14 the solvers' decomposition-dependent remainder gives
 # 1e-8)
 add_test(NAME validation.parallelPeriodic.xzSplit
