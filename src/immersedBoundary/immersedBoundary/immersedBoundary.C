@@ -25,6 +25,7 @@ Foam::immersedBoundary::immersedBoundary
     bucketCells_(),
     maxCellReach_(0),
     localCellBox_(),
+    candidateSlots_(),
     periodic_(mesh),
     levelSet_(),
     h_(Foam::cbrt(gMin(mesh.V().field()))),
@@ -151,12 +152,11 @@ Foam::immersedBoundary::immersedBoundary
         cellReach[celli] = r;
     }
 
-    const scalar hMin = Foam::cbrt(gMin(mesh.V().field()));
     const scalar hMax = Foam::cbrt(gMax(mesh.V().field()));
-    if (hMax > 1.01*hMin)
+    if (hMax > 1.01*h_)
     {
         WarningInFunction
-            << "Cell sizes vary from " << hMin << " to " << hMax
+            << "Cell sizes vary from " << h_ << " to " << hMax
             << " m: the solid-fraction volume calibration assumes uniform"
             << " cubic cells (h = " << h_ << " m, the smallest) and is"
             << " approximate where the particles meet larger cells."
@@ -230,7 +230,7 @@ void Foam::immersedBoundary::coverImage
     const ibParticle& particle = particles_[p];
     const scalar Rls = levelSet_.levelSetRadius(particle.radius, h_);
 
-    DynamicList<label> slots;
+    DynamicList<label>& slots = candidateSlots_;
     slotsNear(imageCentre, Rls, slots);
     const label image = imageCentres_[p].size();
     imageCentres_[p].append(imageCentre);

@@ -148,6 +148,10 @@ private:
             //  the largest cell reach)
             boundBox localCellBox_;
 
+            //- Scratch of coverImage: the candidate slots of one image
+            //  (kept, so that its storage is not reallocated per image)
+            DynamicList<label> candidateSlots_;
+
         periodicImages periodic_;
 
         levelSetSolidFraction levelSet_;
@@ -280,6 +284,15 @@ private:
         //- Bin the local cells into buckets (cellReach: the largest
         //  distance from each cell centre to its corners)
         void buildBuckets(const scalarField& cellReach);
+
+        //- The bucket (i, j, k), x fastest as blockMesh numbers the cells:
+        //  a particle's candidates then come in nearly ascending cell
+        //  order, and every later loop over its covers reads the cell
+        //  fields in that order
+        label bucketIndex(const label i, const label j, const label k) const
+        {
+            return (k*nBuckets_[1] + j)*nBuckets_[0] + i;
+        }
 
         //- Find the axis-aligned box cells (immersedBoundaryBoxCells.C)
         void buildBoxCells();

@@ -47,10 +47,7 @@ void Foam::immersedBoundary::buildBuckets(const scalarField& cellReach)
                 nBuckets_[d] - 1
             );
         }
-        // x fastest, as blockMesh numbers the cells: a particle's
-        // candidates then come in nearly ascending cell order, and every
-        // later loop over its covers reads the cell fields in that order
-        return (idx[2]*nBuckets_[1] + idx[1])*nBuckets_[0] + idx[0];
+        return bucketIndex(idx[0], idx[1], idx[2]);
     };
 
     // Counting sort of the cells by bucket (CSR)
@@ -131,7 +128,7 @@ void Foam::immersedBoundary::slotsNear
                 {
                     continue;
                 }
-                const label bkt = (k*nBuckets_[1] + j)*nBuckets_[0] + i;
+                const label bkt = bucketIndex(i, j, k);
                 for (label n = bucketStart_[bkt]; n < bucketStart_[bkt + 1]; ++n)
                 {
                     slots.append(n);
