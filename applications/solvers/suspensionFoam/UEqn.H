@@ -21,12 +21,23 @@ fvOptions.constrain(UEqn);
 // (computed once: the forcing needs the gradient the predictor used)
 const volVectorField gradp(fvc::grad(p));
 
+// With particles, A = UEqn.A() and H = UEqn.H() at the predicted velocity
+// are computed once: the penalty needs A, the forcing A and H, and the first
+// pressure corrector (pEqn.H) the same two fields, U being unchanged until
+// then. H is a pass over every face, three components.
+tmp<volScalarField> tAU;
+tmp<volVectorField> tHU;
+if (ib)
+{
+    tAU = UEqn.A();
+}
+
 if (pimple.momentumPredictor())
 {
     if (ib)
     {
         fvVectorMatrix UEqnIB(UEqn);
-        ib->addPenalty(UEqnIB);
+        ib->addPenalty(UEqnIB, tAU());
         solve(UEqnIB == -gradp);
     }
     else
@@ -39,5 +50,6 @@ if (pimple.momentumPredictor())
 
 if (ib)
 {
-    ib->computeForcing(UEqn, gradp);
+    tHU = UEqn.H();
+    ib->computeForcing(UEqn, tAU(), tHU(), gradp);
 }

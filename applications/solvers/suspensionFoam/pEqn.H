@@ -2,12 +2,16 @@
 // Everything the momentum equation holds explicitly, forcing included, is
 // in HbyA, so its flux phiHbyA satisfies continuity after the correction.
 
-volScalarField rAU(1.0/UEqn.A());
+// A and H: those of UEqn.H where it computed them with this U (the first
+// corrector after the predictor, with particles), then released
+volScalarField rAU(1.0/(tAU.valid() ? tAU() : UEqn.A()()));
+tAU.clear();
 
 // Immersed-boundary forcing, before the flux is taken: the forcing flux
 // enters the pressure equation. It is added before constrainHbyA, which
 // then still sets HbyA = U on the fixed-velocity patches.
-tmp<volVectorField> tHbyA(rAU*UEqn.H());
+tmp<volVectorField> tHbyA(rAU*(tHU.valid() ? tHU() : UEqn.H()()));
+tHU.clear();
 if (ib)
 {
     if (pimple.consistent())

@@ -10,7 +10,10 @@ Description
     positions (some straddling the cyclic patches, where the periodic
     images must make up the volume) and sum(alpha_s V) is compared with
     4/3 pi R^3. Also checks the solid fraction is smooth: moving the sphere
-    by h/100 changes the volume by less than 1e-3 relative.
+    by h/100 changes the volume by less than 1e-3 relative, and that the
+    two cell searches agree: the default (rows of the box grid where the
+    mesh is one) and 'cellSearch buckets' give every cell the same alpha_s
+    to 1e-12 (they differ only in the order of a cut cell's corner sum).
     Exits 1 when an error exceeds -tolerance (default 5e-3).
 
 Usage
@@ -38,12 +41,15 @@ int main(int argc, char *argv[])
     const scalar tol = args.getOrDefault<scalar>("tolerance", 5e-3);
 
     immersedBoundary ib(mesh, dictionary(), 1e-6);    // (nu: unused for volumes)
+    dictionary bucketsDict;
+    bucketsDict.add("cellSearch", word("buckets"));
+    immersedBoundary ibBuckets(mesh, bucketsDict, 1e-6);
     const scalar h = ib.cellSize();
     const scalar R = 0.5*dOverH*h;
     const scalar exact = 4.0/3.0*constant::mathematical::pi*pow3(R);
     const boundBox& bb = ib.periodic().bounds();
 
-    scalar worst = 0, worstJump = 0;
+    scalar worst = 0, worstJump = 0, worstSearch = 0;
     for (label s = 0; s < nSamples; ++s)
     {
         // Golden-ratio sequence over the whole box: positions near and
@@ -62,6 +68,10 @@ int main(int argc, char *argv[])
         p.centre = c;
         ib.update(List<ibParticle>(1, p));
         const scalar v0 = ib.particleVolumes()[0];
+        ibBuckets.update(List<ibParticle>(1, p));
+        const scalar searchDiff =
+            gMax(mag(ib.alphaS().primitiveField() - ibBuckets.alphaS().primitiveField())());
+        worstSearch = max(worstSearch, searchDiff);
 
         p.centre = c + vector(0.01*h, 0.007*h, 0.003*h);
         ib.update(List<ibParticle>(1, p));
@@ -72,14 +82,16 @@ int main(int argc, char *argv[])
         worst = max(worst, mag(err));
         worstJump = max(worstJump, jump);
         Info<< "sample " << s << " centre " << c << ": sum(alpha V)/V - 1 = "
-            << err << ", change for a h/100 shift = " << jump << nl;
+            << err << ", change for a h/100 shift = " << jump
+            << ", max |alpha_s - alpha_s(buckets)| = " << searchDiff << nl;
     }
 
     Info<< nl << "d/h = " << dOverH << ": max |volume error| = " << worst
         << " (tolerance " << tol << "), max change for h/100 shift = "
-        << worstJump << " (tolerance 1e-3)" << endl;
+        << worstJump << " (tolerance 1e-3), max |alpha_s - alpha_s(buckets)| = "
+        << worstSearch << " (tolerance 1e-12)" << endl;
 
-    const bool pass = worst < tol && worstJump < 1e-3;
+    const bool pass = worst < tol && worstJump < 1e-3 && worstSearch < 1e-12;
     Info<< (pass ? "PASS" : "FAIL") << endl;
     return pass ? 0 : 1;
 }

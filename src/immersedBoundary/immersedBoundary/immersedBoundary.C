@@ -31,6 +31,8 @@ Foam::immersedBoundary::immersedBoundary
     h_(Foam::cbrt(gMin(mesh.V().field()))),
     planes_(),
     boxCells_(),
+    nGrid_(0),
+    gridCell_(),
     pointPhi_(),
     pointStamp_(),
     stamp_(-1),
@@ -108,7 +110,10 @@ Foam::immersedBoundary::immersedBoundary
     checkKeywords
     (
         dict,
-        {"interfacePenalty", "coupling", "couplingIterations", "couplingTolerance"}
+        {
+            "interfacePenalty", "coupling", "couplingIterations",
+            "couplingTolerance", "cellSearch"
+        }
     );
     if (couplingIterations_ < 1 || couplingIterations_ > 100)
     {
@@ -165,6 +170,22 @@ Foam::immersedBoundary::immersedBoundary
 
     buildBuckets(cellReach);
     buildBoxCells();
+    const word search(dict.getOrDefault<word>("cellSearch", "automatic"));
+    if (search == "automatic")
+    {
+        buildGrid();
+    }
+    else if (search != "buckets")
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'cellSearch' in " << dict.name() << " = " << search
+            << "; allowed: (automatic buckets)"
+            << exit(FatalIOError);
+    }
+    Info<< "immersedBoundary: cell search by rows of the box grid on "
+        << returnReduce(label(gridCell_.size() > 0), sumOp<label>()) << " of "
+        << Pstream::nProcs() << " ranks (by buckets of side 2h on the others)"
+        << endl;
 
     Info<< "immersedBoundary: cell size h = " << h_ << " m, periodic axes "
         << periodic_.periodic() << ", bounds " << periodic_.bounds() << endl;
@@ -230,10 +251,16 @@ void Foam::immersedBoundary::coverImage
     const ibParticle& particle = particles_[p];
     const scalar Rls = levelSet_.levelSetRadius(particle.radius, h_);
 
-    DynamicList<label>& slots = candidateSlots_;
-    slotsNear(imageCentre, Rls, slots);
     const label image = imageCentres_[p].size();
     imageCentres_[p].append(imageCentre);
+    if (gridCell_.size())
+    {
+        coverImageOnGrid(p, image, imageCentre, Rls);
+        return;
+    }
+
+    DynamicList<label>& slots = candidateSlots_;
+    slotsNear(imageCentre, Rls, slots);
     if (stamp_ == labelMax)
     {
         pointStamp_ = -1;                   // (after 2^31 images)
@@ -376,13 +403,22 @@ void Foam::immersedBoundary::update(const UList<ibParticle>& particles)
     // Sum the fractions
     forAll(particles_, p)
     {
-        for (const cover& cv : covers_[p])
+        forEachCover
+        (
+            covers_[p],
+            [&](const cover& cv) { alphaSum_[cv.cell] += cv.alpha; },
+            alphaSum_
+        );
+    }
+    // The solid cells in ascending order, from one pass over the local
+    // cells (every cover has alpha > 0): each loop over them in the step
+    // (blend, penalty, forcing, flux) then streams through the fields
+    // instead of jumping between the particles' regions
+    forAll(alphaSum_, celli)
+    {
+        if (alphaSum_[celli] > 0)
         {
-            if (alphaSum_[cv.cell] == 0)
-            {
-                solidCells_.append(cv.cell);
-            }
-            alphaSum_[cv.cell] += cv.alpha;
+            solidCells_.append(celli);
         }
     }
     for (const label celli : solidCells_)
@@ -415,16 +451,19 @@ void Foam::immersedBoundary::setTargetField()
     }
     forAll(particles_, p)
     {
-        for (const cover& cv : covers_[p])
-        {
-            Utarget_[cv.cell] +=
-                cv.alpha
-               *particles_[p].rigidVelocity
-                (
-                    C[cv.cell],
-                    imageCentres_[p][cv.image]
-                );
-        }
+        const ibParticle& particle = particles_[p];
+        const List<point>& images = imageCentres_[p];
+        vectorField& Ut = Utarget_.primitiveFieldRef();
+        forEachCover
+        (
+            covers_[p],
+            [&](const cover& cv)
+            {
+                Ut[cv.cell] +=
+                    cv.alpha*particle.rigidVelocity(C[cv.cell], images[cv.image]);
+            },
+            C, Ut
+        );
     }
     for (const label celli : solidCells_)
     {
@@ -465,14 +504,22 @@ void Foam::immersedBoundary::innerMomenta
     const scalarField& V = mesh_.V();
     const vectorField& C = mesh_.C();
     vectorField sums(2*n, Zero);
+    const vectorField& Ui = U.primitiveField();
     forAll(particles_, p)
     {
-        for (const cover& cv : covers_[p])
-        {
-            const vector& u = U[cv.cell];
-            sums[2*p] += cv.alpha*V[cv.cell]*u;
-            sums[2*p + 1] += cv.alpha*V[cv.cell]*((C[cv.cell] - imageCentres_[p][cv.image]) ^ u);
-        }
+        forEachCover
+        (
+            covers_[p],
+            [&](const cover& cv)
+            {
+                const vector& u = Ui[cv.cell];
+                sums[2*p] += cv.alpha*V[cv.cell]*u;
+                sums[2*p + 1] +=
+                    cv.alpha*V[cv.cell]
+                   *((C[cv.cell] - imageCentres_[p][cv.image]) ^ u);
+            },
+            C, V, Ui
+        );
     }
     reduce(sums, sumOp<vectorField>());
     M.setSize(n);
@@ -485,7 +532,11 @@ void Foam::immersedBoundary::innerMomenta
 }
 
 
-void Foam::immersedBoundary::couplingCoefficients(const fvVectorMatrix& UEqn)
+void Foam::immersedBoundary::couplingCoefficients
+(
+    const fvVectorMatrix& UEqn,
+    const volScalarField& AU
+)
 {
     // Linearisation of the load in the particle's own velocity, the fluid
     // outside the forced cells held (Tschisgale, Kempe & Froehlich 2017,
@@ -510,7 +561,7 @@ void Foam::immersedBoundary::couplingCoefficients(const fvVectorMatrix& UEqn)
     couplingCoeffs_.setSize(n);
     const scalarField& V = mesh_.V();
     const vectorField& C = mesh_.C();
-    const scalarField A(UEqn.A()().primitiveField());
+    const scalarField& A = AU.primitiveField();
     const scalarField& upper = UEqn.upper();
     const scalarField& lower = UEqn.lower();
     const labelUList& own = mesh_.owner();

@@ -10,9 +10,10 @@ Description
     Each fluid step:
       1. update(particles): solid fraction alpha_s per cell from the sphere
          geometry (levelSetSolidFraction), found only among the cells near
-         each particle (bucket-grid query per particle and periodic image:
-         cost scales with the number of particles and their size, not with
-         the mesh size), and the rigid-body target velocity
+         each particle (per particle and periodic image, row by row on a
+         grid of box cells, else a bucket-grid query: cost scales with the
+         number of particles and their size, not with the mesh size), and
+         the rigid-body target velocity
          u_t = U_p + omega_p x (x - x_p) in those cells.
       2. In each PIMPLE outer iteration:
          - the momentum predictor is solved with the forcing as an
@@ -25,7 +26,7 @@ Description
            hydrodynamic radius does not depend on the time step; C = 20
            from Zick & Homsy's drag at d/h = 10 (why and how:
            doc/immersedBoundary.md);
-         - computeForcing(UEqn, gradp) then sets the explicit forcing
+         - computeForcing(UEqn, A, H, gradp) then sets the explicit forcing
            density that makes the (unpenalised) discrete momentum equation
            A U = H - grad(p) + f return u_t in solid cells,
               f = alpha_f (A u_t - H + grad(p))
@@ -57,6 +58,8 @@ SourceFiles
     immersedBoundaryForcing.C
     immersedBoundaryLoads.C
     immersedBoundaryBuckets.C
+    immersedBoundaryBoxCells.C
+    immersedBoundaryGrid.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -123,7 +126,9 @@ private:
 
         const fvMesh& mesh_;
 
-        // Cell search: the local cells binned by centre into a uniform
+        // Cell search, where the local cells are not a grid of box cells
+        // (gridCell_ below; the shear-cell meshes are): the local cells
+        // binned by centre into a uniform
         // grid of buckets (side 2h), CSR storage. A particle's candidate
         // cells are the cells of the buckets its box overlaps (grown by the
         // largest cell reach): no per-query geometry, cost proportional to
@@ -169,6 +174,13 @@ private:
         //  immersedBoundaryBoxCells.C)
         FixedList<scalarList, 3> planes_;
         List<boxCell> boxCells_;
+
+        //- Where every local cell is a box cell, one to a box: the cell
+        //  of each box (i, j, k) of the planes, -1 where no local cell; the
+        //  cell search then goes row by row (coverImageOnGrid,
+        //  immersedBoundaryGrid.C). Empty: the buckets.
+        FixedList<label, 3> nGrid_;
+        labelList gridCell_;
 
         //- Scratch of coverImage for cells that are not boxes: signed
         //  distance of a mesh point to the level set of the current image,
@@ -294,8 +306,34 @@ private:
             return (k*nBuckets_[1] + j)*nBuckets_[0] + i;
         }
 
-        //- Find the axis-aligned box cells (immersedBoundaryBoxCells.C)
-        void buildBoxCells();
+        //- How many covers ahead the per-cover loops prefetch the cell
+        //  fields: a particle's covers go through its cells row by row,
+        //  every row a cache miss in every field read, and such a loop
+        //  otherwise waits on memory (about 50 ns a cover, measured in
+        //  hydrodynamicLoads on the d/h = 8 shear cell)
+        static constexpr label prefetchDistance = 16;
+
+        //- body(cv) for each cover cv of cvs in order, with fields[cell]
+        //  of the cover prefetchDistance ahead loaded into the cache
+        template<class Body, class... Fields>
+        static void forEachCover
+        (
+            const UList<cover>& cvs,
+            const Body& body,
+            const Fields&... fields
+        )
+        {
+            const label n = cvs.size();
+            for (label k = 0; k < n; ++k)
+            {
+                if (k + prefetchDistance < n)
+                {
+                    const label ahead = cvs[k + prefetchDistance].cell;
+                    (__builtin_prefetch(fields.cdata() + ahead), ...);
+                }
+                body(cvs[k]);
+            }
+        }
 
         //- Bucket slots (into bucketCells_) of the local cells that may
         //  touch the sphere (centre, radius): a superset of those whose
@@ -307,12 +345,40 @@ private:
             DynamicList<label>& slots
         ) const;
 
+        //- Find the axis-aligned box cells (immersedBoundaryBoxCells.C)
+        void buildBoxCells();
+
+        //- The box (i, j, k) of the planes, x fastest
+        label gridIndex(const label i, const label j, const label k) const
+        {
+            return (k*nGrid_[1] + j)*nGrid_[0] + i;
+        }
+
+        //- Set gridCell_ where the local cells are a grid of box cells
+        //  (after buildBoxCells; immersedBoundaryGrid.C)
+        void buildGrid();
+
+        //- coverImage on the grid of box cells, for image number image of
+        //  particle p and the level-set radius Rls
+        void coverImageOnGrid
+        (
+            const label p,
+            const label image,
+            const point& imageCentre,
+            const scalar Rls
+        );
+
         //- Cells of one image of one particle, appended to covers_[p]
         void coverImage(const label p, const point& imageCentre);
 
         //- Semi-implicit coupling coefficients of each particle (per unit
-        //  density, this rank's cells) for the momentum matrix UEqn
-        void couplingCoefficients(const fvVectorMatrix& UEqn);
+        //  density, this rank's cells) for the momentum matrix UEqn and
+        //  its diagonal A = UEqn.A()
+        void couplingCoefficients
+        (
+            const fvVectorMatrix& UEqn,
+            const volScalarField& A
+        );
 
         //- lambda = sqrt(c/(nu dt)) of one implicit step of ddt(U)
         scalar viscousScreeningNumber() const;
@@ -340,6 +406,8 @@ public:
         //- Construct for a mesh (collective), with the options
         //      interfacePenalty  C;   // default: see penaltyNumber_
         //      coupling  automatic;   // | semiImplicit | explicit
+        //      cellSearch automatic;  // rows of the box grid where the
+        //                             // local cells are one; | buckets
         //  and the fluid's kinematic viscosity nu
         immersedBoundary
         (
@@ -370,14 +438,19 @@ public:
         void imposeTargetVelocity(volVectorField& U);
 
         //- Add the implicit penalty beta (u_t - U) to a momentum matrix
-        //  (the predictor's copy of UEqn)
-        void addPenalty(fvVectorMatrix& UEqn);
+        //  (the predictor's copy of UEqn); A: the diagonal UEqn.A() of the
+        //  matrix without the penalty
+        void addPenalty(fvVectorMatrix& UEqn, const volScalarField& A);
 
-        //- Explicit forcing density for the momentum equation UEqn and the
-        //  pressure gradient it is solved with
+        //- Explicit forcing density for the momentum equation UEqn, its
+        //  A = UEqn.A() and H = UEqn.H() at the predicted velocity, and the
+        //  pressure gradient it is solved with (A and H passed in: the
+        //  first pressure corrector needs the same two fields)
         void computeForcing
         (
             const fvVectorMatrix& UEqn,
+            const volScalarField& A,
+            const volVectorField& H,
             const volVectorField& gradp
         );
 

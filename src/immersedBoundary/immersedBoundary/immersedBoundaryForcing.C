@@ -36,28 +36,38 @@ void Foam::immersedBoundary::imposeTargetVelocity(volVectorField& U)
 }
 
 
-void Foam::immersedBoundary::addPenalty(fvVectorMatrix& UEqn)
+void Foam::immersedBoundary::addPenalty
+(
+    fvVectorMatrix& UEqn,
+    const volScalarField& A
+)
 {
-    const volScalarField A(UEqn.A());
+    // fvm::Sp(beta, U) - beta u_t written into the solid cells only: the
+    // same diagonal and source entries, without two whole-mesh fields and
+    // a diagonal-only matrix per predictor
+    const scalarField& V = mesh_.V();
+    scalarField& diag = UEqn.diag();
+    vectorField& source = UEqn.source();
     for (const label celli : solidCells_)
     {
         const scalar r = brinkmanRatio(alphaS_[celli], A[celli]);
         alphaForcing_[celli] = r/(1 + r);
         beta_[celli] = A[celli]*r;
+        diag[celli] += V[celli]*beta_[celli];
+        source[celli] += V[celli]*(beta_[celli]*Utarget_[celli]);
     }
     beta_.correctBoundaryConditions();
-    UEqn += fvm::Sp(beta_, UEqn.psi()) - beta_*Utarget_;
 }
 
 
 void Foam::immersedBoundary::computeForcing
 (
     const fvVectorMatrix& UEqn,
+    const volScalarField& A,
+    const volVectorField& H,
     const volVectorField& gradp
 )
 {
-    const volScalarField A(UEqn.A());
-    const volVectorField H(UEqn.H());
     for (const label celli : solidCells_)
     {
         forcing_[celli] =
@@ -69,7 +79,7 @@ void Foam::immersedBoundary::computeForcing
 
     if (lineariseLoads_)
     {
-        couplingCoefficients(UEqn);
+        couplingCoefficients(UEqn, A);
     }
     else
     {

@@ -37,17 +37,24 @@ Foam::immersedBoundary::hydrodynamicLoads
         {
             sums[m*p + 4] = couplingCoeffs_[p];
         }
-        for (const cover& cv : covers_[p])
-        {
-            const label celli = cv.cell;
-            const vector r = C[celli] - imageCentres_[p][cv.image];
-            const scalar w = cv.alpha/alphaSum_[celli];
-            const vector f = forcing_[celli];
-            Ff -= w*V[celli]*f;
-            Tf -= w*V[celli]*(r ^ f);
-            M += cv.alpha*V[celli]*U[celli];
-            L += cv.alpha*V[celli]*(r ^ U[celli]);
-        }
+        const vectorField& Ui = U.primitiveField();
+        const vectorField& fi = forcing_.primitiveField();
+        forEachCover
+        (
+            covers_[p],
+            [&](const cover& cv)
+            {
+                const label celli = cv.cell;
+                const vector r = C[celli] - imageCentres_[p][cv.image];
+                const scalar w = cv.alpha/alphaSum_[celli];
+                const vector f = fi[celli];
+                Ff -= w*V[celli]*f;
+                Tf -= w*V[celli]*(r ^ f);
+                M += cv.alpha*V[celli]*Ui[celli];
+                L += cv.alpha*V[celli]*(r ^ Ui[celli]);
+            },
+            C, V, Ui, fi, alphaSum_
+        );
     }
 
     reduce(sums, sumOp<vectorField>());
