@@ -8,13 +8,6 @@ namespace dem {
 
 namespace {
 
-inline double effMass(double invA, double invB, double mA, double mB)
-{
-    const double s = invA + invB;
-    if (s > 0.0) return 1.0 / s;        // m* = m_i m_j/(m_i + m_j)
-    return mA * mB / (mA + mB);         // two constrained bodies: use the member masses
-}
-
 DEM_ALWAYS_INLINE void addTo(Vec3& v, const P3& a) { store(load(v) + a, v); }
 DEM_ALWAYS_INLINE void subtractFrom(Vec3& v, const P3& a) { store(load(v) - a, v); }
 
@@ -58,7 +51,8 @@ void accountPair(Diagnostics& diag, const DiagnosticsRequest& want, long i, long
 // path (nothing recorded); Diagnose = true tests per pair what `want` asks for.
 template <class Law, bool Diagnose>
 void pairLoop(const Law& law, ParticleStore& P, const std::vector<double>& invContactMass, NeighbourList& nl,
-              double h, const DiagnosticsRequest& want, Diagnostics& diag, ContactCounts& counts)
+              double h, double lubricationStep, const DiagnosticsRequest& want, Diagnostics& diag,
+              ContactCounts& counts)
 {
     const std::size_t N = P.size();
     const double extra = law.extraCutoff();
@@ -95,6 +89,7 @@ void pairLoop(const Law& law, ParticleStore& P, const std::vector<double>& invCo
             const double invr = 1.0 / r;
             PairKinematics in;
             in.wall = false;
+            in.lubricationStep = lubricationStep;
             in.n = invr * d;
             in.gap = r - Rs;
             if (!Law::lubricates && in.gap > 0.0) {   // apart, no lubrication
@@ -102,7 +97,7 @@ void pairLoop(const Law& law, ParticleStore& P, const std::vector<double>& invCo
                 continue;
             }
             in.Reff = Ri * Rj / Rs;
-            in.meff = effMass(invMi, invM[j], P.mass[i], P.mass[j]);
+            in.meff = effectiveMass(invMi, invM[j], P.mass[i], P.mass[j]);
             in.vrel = vi - load(V[j]);
             in.wi = wi;
             in.wj = load(W[j]);
@@ -150,13 +145,15 @@ void pairLoop(const Law& law, ParticleStore& P, const std::vector<double>& invCo
 // The particle-wall loop (R* = R_i, m* = m_i) for the law Law.
 template <class Law>
 void wallLoop(const Law& law, ParticleStore& P, const std::vector<Wall>& walls, std::vector<ContactState>& wallHistory,
-              double h, const DiagnosticsRequest& want, Diagnostics& diag, ContactCounts& counts)
+              double h, double lubricationStep, const DiagnosticsRequest& want, Diagnostics& diag,
+              ContactCounts& counts)
 {
     const std::size_t N = P.size(), nw = walls.size();
     const double extra = law.extraCutoff();
     PairKinematics in;
     PairForces out;
     in.wall = true;
+    in.lubricationStep = lubricationStep;
     in.wj = P3::zero();
     in.Rj = 0.0;
     for (std::size_t i = 0; i < N; ++i) {
@@ -237,10 +234,11 @@ void computeContactForces(ParticleStore& P, const std::vector<double>& invContac
     law.visit([&](const auto& composed) {
         using Law = std::decay_t<decltype(composed)>;
         if (want.any() || opt.generic)
-            pairLoop<Law, true>(composed, P, invContactMass, nl, h, want, diag, counts);
+            pairLoop<Law, true>(composed, P, invContactMass, nl, h, opt.lubricationStep, want, diag, counts);
         else
-            pairLoop<Law, false>(composed, P, invContactMass, nl, h, want, diag, counts);
-        if (!walls.empty()) wallLoop(composed, P, walls, wallHistory, h, want, diag, counts);
+            pairLoop<Law, false>(composed, P, invContactMass, nl, h, opt.lubricationStep, want, diag, counts);
+        if (!walls.empty())
+            wallLoop(composed, P, walls, wallHistory, h, opt.lubricationStep, want, diag, counts);
     });
     diag.addCounts(counts);
 }

@@ -15,6 +15,7 @@ namespace dem {
 struct ForceLoopOptions {
     bool stress = true;   // accumulate the stress sums
     bool generic = false; // always use the generic pair loop (no specialised fast path)
+    double lubricationStep = 0.0;   // PairKinematics::lubricationStep (the DEM step)
 };
 
 // Overwrites P.fContact / P.tContact with the contact + lubrication forces of all pairs in

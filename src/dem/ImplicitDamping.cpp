@@ -17,11 +17,14 @@ constexpr double acceptedError = 1e-8;
 
 } // namespace
 
-void ImplicitDamping::collectPairs(const ParticleStore& P, const NeighbourList& nl, const std::vector<Wall>& walls,
-                                   const ReynoldsLubrication& lub)
+void ImplicitDamping::collectPairs(const ParticleStore& P, const std::vector<double>& invContactMass,
+                                   const NeighbourList& nl, const std::vector<Wall>& walls,
+                                   const ReynoldsLubrication& lub, double dt)
 {
     // same geometry and order as the force loop (pairs ascending (i, j), then particle-wall),
-    // so that the contact records can be matched in one pass
+    // so that the contact records can be matched in one pass; the pairs the force loop
+    // integrated explicitly (integration automatic, not stiff) are left out, by the same test
+    // on the same m* (effectiveMass, ForceLoop.cpp's)
     pairs_.clear();
     const std::size_t N = P.size();
     for (std::size_t i = 0; i < N; ++i) {
@@ -37,7 +40,9 @@ void ImplicitDamping::collectPairs(const ParticleStore& P, const NeighbourList& 
             const double gap = r - Rs;
             if (!(gap > 0.0)) continue;   // touching: no lubrication force (B17 eq. 9)
             const double c = lub.resistance(gap, Ri * P.radius[j] / Rs);
-            if (c > 0.0) pairs_.push_back({i, static_cast<long>(j), d / r, d, c});
+            const double meff = effectiveMass(invContactMass[i], invContactMass[j], P.mass[i], P.mass[j]);
+            if (c > 0.0 && lub.integratesImplicitly(c, meff, dt))
+                pairs_.push_back({i, static_cast<long>(j), d / r, d, c});
         }
     }
     for (std::size_t i = 0; i < N; ++i)
@@ -45,8 +50,9 @@ void ImplicitDamping::collectPairs(const ParticleStore& P, const NeighbourList& 
             const double dist = walls[w].distance(P.x[i]);
             const double gap = dist - P.radius[i];
             if (!(gap > 0.0)) continue;
-            const double c = lub.resistance(gap, P.radius[i]);   // R* = R_i
-            if (c > 0.0) pairs_.push_back({i, -1 - static_cast<long>(w), walls[w].normal, dist * walls[w].normal, c});
+            const double c = lub.resistance(gap, P.radius[i]);   // R* = R_i, m* = m_i
+            if (c > 0.0 && lub.integratesImplicitly(c, P.mass[i], dt))
+                pairs_.push_back({i, -1 - static_cast<long>(w), walls[w].normal, dist * walls[w].normal, c});
         }
 }
 

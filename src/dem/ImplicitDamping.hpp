@@ -46,9 +46,11 @@ struct PairRow {
 
 class ImplicitDamping {
 public:
-    // The lubricated pairs at the current positions (neighbour list + walls).
-    void collectPairs(const ParticleStore& P, const NeighbourList& nl, const std::vector<Wall>& walls,
-                      const ReynoldsLubrication& lub);
+    // The lubricated pairs at the current positions (neighbour list + walls) that the law
+    // integrates implicitly at the DEM step dt (ReynoldsLubrication::integratesImplicitly, with
+    // the force loop's m*: invContactMass as in computeContactForces).
+    void collectPairs(const ParticleStore& P, const std::vector<double>& invContactMass, const NeighbourList& nl,
+                      const std::vector<Wall>& walls, const ReynoldsLubrication& lub, double dt);
     void clearPairs() { pairs_.clear(); }
     const std::vector<LubricatedPair>& pairs() const { return pairs_; }
 

@@ -324,6 +324,7 @@ void System::evaluateForces(double h)
     ForceLoopOptions fo;
     fo.stress = opt_.computeStress;
     fo.generic = opt_.genericForceLoop;
+    fo.lubricationStep = dt_;
     computeContactForces(P_, invContactMass_, nl_, walls_, wallHist_, law_, h, fo, diag_);
     collectLubricatedPairs();
     // per-group external / body / load parts (the contact parts come from the force loop)
@@ -339,7 +340,8 @@ void System::evaluateForces(double h)
 
 void System::collectLubricatedPairs()
 {
-    if (law_.implicitLubrication()) damping_.collectPairs(P_, nl_, walls_, *law_.subModel<ReynoldsLubrication>());
+    if (law_.implicitLubrication())
+        damping_.collectPairs(P_, invContactMass_, nl_, walls_, *law_.subModel<ReynoldsLubrication>(), dt_);
 }
 
 void System::applyImplicitDamping(double h, bool reuseMatrix, bool endOfSubstep)

@@ -39,7 +39,7 @@ struct ComposedLaw {
             out.touching = false;
             if constexpr (Damping::canWithholdHydrodynamics) out.withholdsHydrodynamics = false;
             out.status = ContactStatus::Lubrication;
-            out.flub = lubrication.separatedForce(in.gap, in.Reff, vn);
+            out.flub = lubrication.separatedForce(in, vn);
             return;
         }
         const double delta = -in.gap;

@@ -38,6 +38,15 @@ DEM_ALWAYS_INLINE void store(const P3& a, Vec3& v)
     v[2] = a.z;
 }
 
+// Reduced mass m* of a pair from the contact masses' inverses (0 for members of constrained
+// rigid groups) and the particle masses
+inline double effectiveMass(double invA, double invB, double mA, double mB)
+{
+    const double s = invA + invB;
+    if (s > 0.0) return 1.0 / s;        // m* = m_i m_j/(m_i + m_j)
+    return mA * mB / (mA + mB);         // two constrained bodies: use the member masses
+}
+
 // Kinematics of one pair (particle i with particle j, or with a wall).
 struct PairKinematics {
     P3 n;            // unit normal pointing from j to i (wall: the wall normal)
@@ -49,6 +58,8 @@ struct PairKinematics {
     double Ri, Rj;   // radii (wall: Rj = 0)
     bool wall;
     double rhoP, D;  // density and diameter of the pair (only where a damping asks: needsPairDensity)
+    double lubricationStep;   // the DEM step by which lubrication integration automatic judges a
+                              // pair stiff (ForceLoopOptions::lubricationStep; 0: none given)
 };
 
 // Result: forces on i (j gets the opposite), torques on i and j.

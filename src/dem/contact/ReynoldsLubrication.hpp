@@ -2,9 +2,13 @@
 // 1886 / Cox & Brenner 1967 leading term)
 //   F_lub = -6 pi eta_f R*^2 g_n / max(zeta_n, zeta_min) n,   for 0 < zeta_n <= cutoff,
 // held constant below zeta_min. cutoff and zetaMin in metres (cutoff >= zetaMin).
-// Option integration: implicit (default; backward Euler on the pair resistance network in
-// the sub-steps, ImplicitDamping.hpp) or explicit (the force enters the Verlet kicks; stable
-// only for dt < 2 m*/c, physics.md "Lubrication stiffness").
+// Option integration: automatic (default), implicit or explicit. implicit: backward Euler on the
+// pair resistance network in the sub-steps (ImplicitDamping.hpp), every pair; explicit: the
+// force enters the Verlet kicks (stable only for dt < 2 m*/c, physics.md "Lubrication
+// stiffness"); automatic: implicit only the stiff pairs, those with c dt/m* > implicitAbove
+// (coefficient, default 0.01; dt the DEM step), the others explicit, so that a dilute or
+// weakly viscous suspension does not pay for the solve (doc/dem.md, "Implicit lubrication and
+// drag").
 // Option part: all (default; B17 eq. 9 as above) or unresolved: the part of the force the fluid
 // grid does not resolve, F_lub = -6 pi eta_f R*^2 g_n [1/max(zeta_n, zeta_min) - 1/cutoff] n, so
 // that the force goes to zero at the cut-off where the resolved flow takes over (the correction
@@ -29,7 +33,9 @@ struct ReynoldsLubrication : LubricationModelBase {
     double etaF = 0.0;     // dynamic viscosity [Pa s]
     double cutoff = 0.0;   // [m]
     double zetaMin = 0.0;  // [m]
-    bool implicitIntegration = true;
+    enum class Integration { Automatic, Implicit, Explicit };
+    Integration integration = Integration::Automatic;
+    double implicitAbove = 0.01;     // automatic: a pair with c dt/m* above this is implicit
     double resolvedAtCutoff = 0.0;   // 1/cutoff with option part unresolved, else 0
 
     static void resolveFluid(SubModelSpec& s, const FluidContext& f)
@@ -43,7 +49,8 @@ struct ReynoldsLubrication : LubricationModelBase {
     }
     static ReynoldsLubrication make(const SubModelSpec& s, LawContext&)
     {
-        CoeffReader r(s, SubModelCategory::Lubrication, {"etaF", "cutoff", "zetaMin"}, {"integration", "part"});
+        CoeffReader r(s, SubModelCategory::Lubrication, {"etaF", "cutoff", "zetaMin", "implicitAbove"},
+                      {"integration", "part"});
         ReynoldsLubrication l;
         l.etaF = r.require("etaF");
         requirePositive(r.label("etaF"), l.etaF);
@@ -53,14 +60,38 @@ struct ReynoldsLubrication : LubricationModelBase {
         requirePositive(r.label("zetaMin"), l.zetaMin);
         if (l.cutoff < l.zetaMin)
             inputError(r.label("cutoff"), l.cutoff, "must be >= zetaMin = " + formatDouble(l.zetaMin));
-        l.implicitIntegration = r.choice("integration", "implicit", {"implicit", "explicit"}) == 0;
+        l.integration = static_cast<Integration>(
+            r.choice("integration", "automatic", {"automatic", "implicit", "explicit"}));
+        if (r.has("implicitAbove")) {
+            if (l.integration != Integration::Automatic)
+                inputError(r.label("implicitAbove"), r.require("implicitAbove"),
+                           "applies only with option integration = automatic");
+            l.implicitAbove = r.require("implicitAbove");
+            // explicit damping of a pair is unstable from c dt/m* = 2, and far from the exact
+            // decay exp(-c dt/m*) well before
+            if (!(l.implicitAbove > 0.0 && l.implicitAbove <= 1.0))
+                inputError(r.label("implicitAbove"), l.implicitAbove, "must be in (0, 1]");
+        }
         if (r.choice("part", "all", {"all", "unresolved"}) == 1) l.resolvedAtCutoff = 1.0 / l.cutoff;
         return l;
     }
     double extraCutoff() const { return cutoff; }
-    bool implicit() const { return implicitIntegration; }
+    // the implicit solve runs (for all pairs or for the stiff ones)
+    bool implicit() const { return integration != Integration::Explicit; }
     // the resolved integration is part of the law's description (checkpoints compare it)
-    void resolveOptions(SubModelSpec& s) const { s.options["integration"] = implicitIntegration ? "implicit" : "explicit"; }
+    void resolveOptions(SubModelSpec& s) const
+    {
+        static const char* const names[] = {"automatic", "implicit", "explicit"};
+        s.options["integration"] = names[static_cast<int>(integration)];
+        if (integration == Integration::Automatic) s.coeffs["implicitAbove"] = implicitAbove;
+    }
+    // whether the implicit solve takes the pair of resistance c and reduced mass meff at the DEM
+    // step dt (ImplicitDamping::collectPairs asks the same of the same pairs)
+    DEM_ALWAYS_INLINE bool integratesImplicitly(double c, double meff, double dt) const
+    {
+        if (integration == Integration::Automatic) return c * dt > implicitAbove * meff;
+        return integration == Integration::Implicit;
+    }
 
     // scalar force along n on body i; vn = (v_i - v_j).n (explicit integration)
     double force(double gap, double Reff, double vn) const
@@ -70,10 +101,16 @@ struct ReynoldsLubrication : LubricationModelBase {
             return -6.0 * pi * etaF * Reff * Reff * vn * (1.0 / std::max(gap, zetaMin) - resolvedAtCutoff);
         return -6.0 * pi * etaF * Reff * Reff * vn / std::max(gap, zetaMin);
     }
-    // implicit lubrication is applied after the solve (ImplicitDamping), not in the pair loop
-    DEM_ALWAYS_INLINE double separatedForce(double gap, double Reff, double vn) const
+    // the pair loop's force: what the implicit solve does not integrate (ImplicitDamping)
+    DEM_ALWAYS_INLINE double separatedForce(const PairKinematics& in, double vn) const
     {
-        return implicitIntegration ? 0.0 : force(gap, Reff, vn);
+        switch (integration) {
+        case Integration::Explicit: return force(in.gap, in.Reff, vn);
+        case Integration::Implicit: return 0.0;
+        case Integration::Automatic: break;
+        }
+        const double c = resistance(in.gap, in.Reff);
+        return integratesImplicitly(c, in.meff, in.lubricationStep) ? 0.0 : -c * vn;
     }
     // pair resistance c = 6 pi eta_f R*^2 / max(zeta_n, zeta_min) (F_lub = -c g_n n), 0 beyond
     // the cut-off (implicit integration; force() is kept as the explicit expression so that

@@ -140,8 +140,8 @@ struct LubricationModelBase {
     double extraCutoff() const { return 0.0; }
     bool implicit() const { return false; }
     void resolveOptions(SubModelSpec&) const {}   // the options its checkpoint line records
-    // force along n on separated pairs (gap > 0) evaluated in the pair loop
-    DEM_ALWAYS_INLINE double separatedForce(double /*gap*/, double /*Reff*/, double /*vn*/) const { return 0.0; }
+    // force along n on separated pairs (gap > 0) evaluated in the pair loop; vn = (v_i - v_j).n
+    DEM_ALWAYS_INLINE double separatedForce(const PairKinematics& /*in*/, double /*vn*/) const { return 0.0; }
 };
 
 } // namespace dem

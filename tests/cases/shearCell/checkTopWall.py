@@ -30,8 +30,10 @@ print(f"{n} samples; topWall {tw}")
 
 # 2. summary.json flags the window; the last sample touches
 # the law: decimal, the shortest text that reads back to the same double (hex in older logs)
-m = re.search(r"cutoff=([^,)]+),etaF=([^,)]+),zetaMin=([^,)]+)", log)
-cutoff, eta, zeta_min = (float.fromhex(x) if "0x" in x else float(x) for x in m.groups())
+law = re.search(r"lubrication=reynolds\(([^)]*)\)", log).group(1)
+coeff = dict(kv.split("=", 1) for kv in law.split(","))
+cutoff, eta, zeta_min = (float.fromhex(x) if "0x" in x else float(x)
+                         for x in (coeff["cutoff"], coeff["etaF"], coeff["zetaMin"]))
 # cutoffRadius 0.6667 of the tutorial: relative to the mean radius of the mobile spheres, which
 # shearCellSetup makes exactly d/2 (the plates, 1.3 d, do not count)
 if not math.isclose(cutoff, 0.6667 * 0.5 * summary["parameters"]["d"], rel_tol=1e-12):

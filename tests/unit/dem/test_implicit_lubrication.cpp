@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <vector>
 
 using namespace demtest;
 
@@ -140,6 +141,68 @@ TEST(ImplicitLubrication, TwoSpheresApproachAtTheReynoldsSpeed)
     EXPECT_LT(a.worstBelow, 0.02);
     EXPECT_TRUE(a.monotonic);
     EXPECT_FALSE(a.energyGrew);
+}
+
+TEST(ImplicitLubrication, AutomaticSwitchesPairsToImplicitWhereStiff)
+{
+    // integration automatic, implicitAbove 0.1, with a cut-off of 3 R: the pair starts explicit
+    // (c h/m* = 0.016) and becomes implicit below zeta = 6 pi eta R*^2 h/(0.1 m*) = 0.45 R. The same approach with
+    // integration implicit is the reference: the approach speeds must agree within 0.5 % at
+    // every sample (through the switch), the speed must be the Reynolds speed within 2 % below
+    // 0.3 R (at wider gaps the pair's inertia lags it by m* F zeta/c0^2, 2.8 % at 3 R, in both),
+    // and the approach stays monotone, with the kinetic energy never growing.
+    const double wideCutoff = 3 * R;
+    const double c0 = resistanceCoefficient(0.5 * R);
+    const auto run = [&](const std::string& integration, std::vector<double>& speeds, long& implicitSamples,
+                         double& switchGap) {
+        dem::ContactLawSpec law = wetLaw(integration);
+        law.lubrication.coeffs["cutoff"] = wideCutoff;
+        if (integration == "automatic") law.lubrication.coeffs["implicitAbove"] = 0.1;
+        const dem::Box box(Vec3(-0.02, -0.02, -0.02), Vec3(0.02, 0.02, 0.02), {{false, false, false}});
+        dem::System s(box, law, dem::SystemOptions());
+        const double gap0 = 0.99 * wideCutoff, v0 = F * gap0 / c0;
+        s.addParticle(sphere(Vec3(-(R + 0.5 * gap0), 0, 0), Vec3(0.5 * v0, 0, 0)));
+        s.addParticle(sphere(Vec3(R + 0.5 * gap0, 0, 0), Vec3(-0.5 * v0, 0, 0)));
+        s.setExternalForce(0, Vec3(F, 0, 0));
+        s.setExternalForce(1, Vec3(-F, 0, 0));
+        s.initialise();
+        const auto& P = s.particles();
+        implicitSamples = 0;
+        double worstNear = 0.0;
+        const Approach a = approach(s, c0, 3000, [&](double& gap, double& speed) {
+            const Vec3 dx = P.x[1] - P.x[0];
+            gap = dx.norm() - 2 * R;
+            speed = (P.v[0] - P.v[1]).dot(dx.normalized());
+            if (gap > 0.0) speeds.push_back(speed);
+            if (gap > 0.0 && gap <= 0.3 * R)
+                worstNear = std::max(worstNear, std::abs(speed / (F * std::max(gap, zetaMin) / c0) - 1.0));
+            if (!s.implicitDamping().pairs().empty()) {
+                if (implicitSamples == 0) switchGap = gap;
+                ++implicitSamples;
+            }
+        }, false);
+        EXPECT_TRUE(a.finite);
+        EXPECT_GT(a.samplesBelow, 50);
+        EXPECT_LT(worstNear, 0.02);
+        EXPECT_TRUE(a.monotonic);
+        EXPECT_FALSE(a.energyGrew);
+        return worstNear;
+    };
+    std::vector<double> vAuto, vImplicit;
+    long implicitAuto = 0, implicitRef = 0;
+    double switchGap = NAN, switchRef = NAN;
+    const double nearAuto = run("automatic", vAuto, implicitAuto, switchGap);
+    const double nearRef = run("implicit", vImplicit, implicitRef, switchRef);
+    ASSERT_EQ(vAuto.size(), vImplicit.size());
+    double worstPair = 0.0;
+    for (std::size_t k = 0; k < vAuto.size(); ++k) worstPair = std::max(worstPair, std::abs(vAuto[k] / vImplicit[k] - 1.0));
+    std::printf("[ automatic lub ] %zu samples, %ld of them implicit (first at zeta/R = %.3f, expected 0.45); "
+                "max |v_automatic/v_implicit - 1| = %.2e; Reynolds speed below 0.3 R within %.2e (implicit %.2e)\n",
+                vAuto.size(), implicitAuto, switchGap / R, worstPair, nearAuto, nearRef);
+    EXPECT_GT(static_cast<long>(vAuto.size()) - implicitAuto, 50);   // explicit samples
+    EXPECT_GT(implicitAuto, 400);
+    EXPECT_NEAR(switchGap / R, 0.45, 0.05);
+    EXPECT_LT(worstPair, 5e-3);
 }
 
 TEST(ImplicitLubrication, ExplicitOptionIsUnstableForTheSameSetUp)

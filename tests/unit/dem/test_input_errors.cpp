@@ -93,6 +93,14 @@ TEST(InputErrors, LubricationCutoffBelowZetaMin)
     expectError([&] { dem::ContactLaw law(l); }, {"etaF", "missing"});
     l.lubrication = spec("reynolds", {{"etaF", 1e-3}, {"cutoff", 1e-4}, {"zetaMin", 2e-6}}, {{"integration", "semi"}});
     expectError([&] { dem::ContactLaw law(l); }, {"option integration = 'semi'", "reynolds", "implicit, explicit"});
+    // implicitAbove: only with integration automatic, in (0, 1]
+    l.lubrication = spec("reynolds", {{"etaF", 1e-3}, {"cutoff", 1e-4}, {"zetaMin", 2e-6}, {"implicitAbove", 0.2}},
+                         {{"integration", "implicit"}});
+    expectError([&] { dem::ContactLaw law(l); }, {"implicitAbove", "0.2", "integration = automatic"});
+    l.lubrication = spec("reynolds", {{"etaF", 1e-3}, {"cutoff", 1e-4}, {"zetaMin", 2e-6}, {"implicitAbove", 0}});
+    expectError([&] { dem::ContactLaw law(l); }, {"implicitAbove", "0", "(0, 1]"});
+    l.lubrication = spec("reynolds", {{"etaF", 1e-3}, {"cutoff", 1e-4}, {"zetaMin", 2e-6}, {"implicitAbove", 3}});
+    expectError([&] { dem::ContactLaw law(l); }, {"implicitAbove", "3", "(0, 1]"});
 }
 
 TEST(InputErrors, OverlappingStart)

@@ -63,6 +63,8 @@ void squeezeFilmDecay(const std::string& integration)
 
 TEST(Lubrication, ReynoldsSqueezeFilmDecay) { squeezeFilmDecay("implicit"); }
 TEST(Lubrication, ReynoldsSqueezeFilmDecayExplicit) { squeezeFilmDecay("explicit"); }
+// here c dt/m* = 6e-5: integration automatic takes the pair explicitly
+TEST(Lubrication, ReynoldsSqueezeFilmDecayAutomatic) { squeezeFilmDecay("automatic"); }
 
 TEST(Lubrication, ConstantBelowZetaMinAndZeroBeyondCutoff)
 {

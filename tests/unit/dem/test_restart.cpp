@@ -154,6 +154,7 @@ void bitForBitContinuation(const std::string& integration, bool drag)
 
 TEST(Restart, BitForBitContinuation) { bitForBitContinuation("implicit", false); }
 TEST(Restart, BitForBitContinuationExplicitLubrication) { bitForBitContinuation("explicit", false); }
+TEST(Restart, BitForBitContinuationAutomaticLubrication) { bitForBitContinuation("automatic", false); }
 TEST(Restart, BitForBitContinuationWithDrag) { bitForBitContinuation("implicit", true); }
 
 TEST(Restart, Version2LubricationIsReadAsExplicit)
