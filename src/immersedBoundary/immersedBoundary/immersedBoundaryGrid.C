@@ -101,6 +101,14 @@ void Foam::immersedBoundary::buildGrid()
         cell = bucketCells_[n];
     }
     gridCell_.transfer(gridCell);
+
+    // What only the bucket search reads (52 bytes a cell: 440 MB for the
+    // paper's 8.48 M cells on one rank) is not kept
+    bucketStart_.clear();
+    bucketCells_.clear();
+    bucketCentres_.clear();
+    bucketReach_.clear();
+    boxCells_.clear();
 }
 
 
