@@ -22,9 +22,10 @@ void ImplicitDamping::collectPairs(const ParticleStore& P, const std::vector<dou
                                    const ReynoldsLubrication& lub, double dt)
 {
     // same geometry and order as the force loop (pairs ascending (i, j), then particle-wall),
-    // so that the contact records can be matched in one pass; the pairs the force loop
-    // integrated explicitly (integration automatic, not stiff) are left out, by the same test
-    // on the same m* (effectiveMass, ForceLoop.cpp's)
+    // so that the contact records can be matched in one pass; with integration automatic each
+    // pair carries only the part of its resistance the force loop did not take (the excess over
+    // c_s = implicitAbove m*/dt, with the force loop's m*, effectiveMass), and a pair without
+    // such an excess is left out
     pairs_.clear();
     const std::size_t N = P.size();
     for (std::size_t i = 0; i < N; ++i) {
@@ -39,10 +40,9 @@ void ImplicitDamping::collectPairs(const ParticleStore& P, const std::vector<dou
             const double r = std::sqrt(r2);
             const double gap = r - Rs;
             if (!(gap > 0.0)) continue;   // touching: no lubrication force (B17 eq. 9)
-            const double c = lub.resistance(gap, Ri * P.radius[j] / Rs);
             const double meff = effectiveMass(invContactMass[i], invContactMass[j], P.mass[i], P.mass[j]);
-            if (c > 0.0 && lub.integratesImplicitly(c, meff, dt))
-                pairs_.push_back({i, static_cast<long>(j), d / r, d, c});
+            const double c = lub.implicitResistance(lub.resistance(gap, Ri * P.radius[j] / Rs), meff, dt);
+            if (c > 0.0) pairs_.push_back({i, static_cast<long>(j), d / r, d, c});
         }
     }
     for (std::size_t i = 0; i < N; ++i)
@@ -50,9 +50,8 @@ void ImplicitDamping::collectPairs(const ParticleStore& P, const std::vector<dou
             const double dist = walls[w].distance(P.x[i]);
             const double gap = dist - P.radius[i];
             if (!(gap > 0.0)) continue;
-            const double c = lub.resistance(gap, P.radius[i]);   // R* = R_i, m* = m_i
-            if (c > 0.0 && lub.integratesImplicitly(c, P.mass[i], dt))
-                pairs_.push_back({i, -1 - static_cast<long>(w), walls[w].normal, dist * walls[w].normal, c});
+            const double c = lub.implicitResistance(lub.resistance(gap, P.radius[i]), P.mass[i], dt);   // R* = R_i, m* = m_i
+            if (c > 0.0) pairs_.push_back({i, -1 - static_cast<long>(w), walls[w].normal, dist * walls[w].normal, c});
         }
 }
 

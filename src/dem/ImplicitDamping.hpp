@@ -32,7 +32,7 @@ struct LubricatedPair {
     long j = 0;                  // >= 0: particle; < 0: wall -1-j
     Vec3 n = Vec3::Zero();       // unit normal from j to i
     Vec3 branch = Vec3::Zero();  // x_i - x_j (periodic image); wall: centre minus its projection
-    double c = 0.0;              // resistance c_ij [N s/m]
+    double c = 0.0;              // the implicit part of the resistance c_ij [N s/m]
 };
 
 // The generalised row of a lubricated pair: g_n = b.u + (prescribed part) over its <= 6
@@ -46,9 +46,10 @@ struct PairRow {
 
 class ImplicitDamping {
 public:
-    // The lubricated pairs at the current positions (neighbour list + walls) that the law
-    // integrates implicitly at the DEM step dt (ReynoldsLubrication::integratesImplicitly, with
-    // the force loop's m*: invContactMass as in computeContactForces).
+    // The lubricated pairs at the current positions (neighbour list + walls), each with the part
+    // of its resistance that the law integrates implicitly at the DEM step dt
+    // (ReynoldsLubrication::implicitResistance, with the force loop's m*: invContactMass as in
+    // computeContactForces); pairs without such a part are left out.
     void collectPairs(const ParticleStore& P, const std::vector<double>& invContactMass, const NeighbourList& nl,
                       const std::vector<Wall>& walls, const ReynoldsLubrication& lub, double dt);
     void clearPairs() { pairs_.clear(); }

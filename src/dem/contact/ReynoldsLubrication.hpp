@@ -5,10 +5,11 @@
 // Option integration: automatic (default), implicit or explicit. implicit: backward Euler on the
 // pair resistance network in the sub-steps (ImplicitDamping.hpp), every pair; explicit: the
 // force enters the Verlet kicks (stable only for dt < 2 m*/c, physics.md "Lubrication
-// stiffness"); automatic: implicit only the stiff pairs, those with c dt/m* > implicitAbove
-// (coefficient, default 0.01; dt the DEM step), the others explicit, so that a dilute or
-// weakly viscous suspension does not pay for the solve (doc/dem.md, "Implicit lubrication and
-// drag").
+// stiffness"); automatic: the resistance is split, c = min(c, c_s) + (c - c_s)+ with
+// c_s = implicitAbove m*/dt (coefficient, default 0.01; dt the DEM step): the first part
+// explicit, the excess of a stiff film implicit. The force is continuous in the gap, and a
+// dilute or weakly viscous suspension does not pay for the solve (doc/dem.md, "Implicit
+// lubrication and drag").
 // Option part: all (default; B17 eq. 9 as above) or unresolved: the part of the force the fluid
 // grid does not resolve, F_lub = -6 pi eta_f R*^2 g_n [1/max(zeta_n, zeta_min) - 1/cutoff] n, so
 // that the force goes to zero at the cut-off where the resolved flow takes over (the correction
@@ -85,12 +86,18 @@ struct ReynoldsLubrication : LubricationModelBase {
         s.options["integration"] = names[static_cast<int>(integration)];
         if (integration == Integration::Automatic) s.coeffs["implicitAbove"] = implicitAbove;
     }
-    // whether the implicit solve takes the pair of resistance c and reduced mass meff at the DEM
-    // step dt (ImplicitDamping::collectPairs asks the same of the same pairs)
-    DEM_ALWAYS_INLINE bool integratesImplicitly(double c, double meff, double dt) const
+    // The part of the resistance c (reduced mass meff, DEM step dt) that the implicit solve takes
+    // (ImplicitDamping::collectPairs); the pair loop takes the rest, explicitResistance. automatic:
+    // what exceeds c_s = implicitAbove meff/dt.
+    DEM_ALWAYS_INLINE double implicitResistance(double c, double meff, double dt) const
     {
-        if (integration == Integration::Automatic) return c * dt > implicitAbove * meff;
-        return integration == Integration::Implicit;
+        if (integration == Integration::Automatic) return std::max(c - implicitAbove * meff / dt, 0.0);
+        return integration == Integration::Implicit ? c : 0.0;
+    }
+    DEM_ALWAYS_INLINE double explicitResistance(double c, double meff, double dt) const
+    {
+        if (integration == Integration::Automatic) return std::min(c, implicitAbove * meff / dt);
+        return integration == Integration::Explicit ? c : 0.0;
     }
 
     // scalar force along n on body i; vn = (v_i - v_j).n (explicit integration)
@@ -109,8 +116,8 @@ struct ReynoldsLubrication : LubricationModelBase {
         case Integration::Implicit: return 0.0;
         case Integration::Automatic: break;
         }
-        const double c = resistance(in.gap, in.Reff);
-        return integratesImplicitly(c, in.meff, in.lubricationStep) ? 0.0 : -c * vn;
+        if (!(in.lubricationStep > 0.0)) return -resistance(in.gap, in.Reff) * vn;   // no step given
+        return -explicitResistance(resistance(in.gap, in.Reff), in.meff, in.lubricationStep) * vn;
     }
     // pair resistance c = 6 pi eta_f R*^2 / max(zeta_n, zeta_min) (F_lub = -c g_n n), 0 beyond
     // the cut-off (implicit integration; force() is kept as the explicit expression so that
