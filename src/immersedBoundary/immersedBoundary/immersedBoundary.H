@@ -335,6 +335,14 @@ private:
             }
         }
 
+        //- Squared distance from x to the slab [lo, hi] (0 inside): the
+        //  pruning of both cell searches
+        static scalar slabGap2(const scalar x, const scalar lo, const scalar hi)
+        {
+            const scalar g = x < lo ? lo - x : (x > hi ? x - hi : 0);
+            return g*g;
+        }
+
         //- Bucket slots (into bucketCells_) of the local cells that may
         //  touch the sphere (centre, radius): a superset of those whose
         //  centre lies within radius + the largest cell reach of its centre

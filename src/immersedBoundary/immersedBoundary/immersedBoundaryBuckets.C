@@ -103,14 +103,11 @@ void Foam::immersedBoundary::slotsNear
         i0[d] = max(label(std::floor(a)), label(0));
         i1[d] = min(label(std::floor(b)), nBuckets_[d] - 1);
     }
-    // squared distance from the centre to the slab [lo, lo + size) along d
+    // squared distance from the centre to bucket slab i along d
     const auto gap2 = [&](const direction d, const label i)
     {
         const scalar lo = bucketOrigin_[d] + i*bucketSize_;
-        const scalar x = centre[d];
-        const scalar g =
-            x < lo ? lo - x : (x > lo + bucketSize_ ? x - lo - bucketSize_ : 0);
-        return g*g;
+        return slabGap2(centre[d], lo, lo + bucketSize_);
     };
     for (label k = i0[2]; k <= i1[2]; ++k)
     {

@@ -29,18 +29,6 @@ Description
 
 namespace
 {
-    //- Squared distance from x to the slab [lo, hi]
-    inline Foam::scalar slabGap2
-    (
-        const Foam::scalar x,
-        const Foam::scalar lo,
-        const Foam::scalar hi
-    )
-    {
-        const Foam::scalar g = x < lo ? lo - x : (x > hi ? x - hi : 0);
-        return g*g;
-    }
-
     //- Slabs [p[i], p[i + 1]] of the sorted planes p that meet (a, b):
     //  first and last index (last < first where none)
     inline void slabRange
@@ -132,14 +120,15 @@ void Foam::immersedBoundary::coverImageOnGrid
     const scalar R = maxCellReach_;
     // a box farther than this holds no such cell (grown by 1e-6 h for the
     // planes' merging tolerance, buildBoxCells)
-    const scalar far2 = sqr(Rls + R + 1e-6*h_);
+    const scalar far = Rls + R + 1e-6*h_;
+    const scalar far2 = sqr(far);
     const scalar outside2 = sqr(Rls + R);
     const scalar inside2 = Rls > R ? sqr(Rls - R) : -1;
     DynamicList<cover>& cvs = covers_[p];
 
     label j0, j1, k0, k1;
-    slabRange(py, c.y() - (Rls + R), c.y() + (Rls + R), j0, j1);
-    slabRange(pz, c.z() - (Rls + R), c.z() + (Rls + R), k0, k1);
+    slabRange(py, c.y() - far, c.y() + far, j0, j1);
+    slabRange(pz, c.z() - far, c.z() + far, k0, k1);
     for (label k = k0; k <= k1; ++k)
     {
         const scalar gz2 = slabGap2(c.z(), pz[k], pz[k + 1]);
