@@ -14,6 +14,11 @@ Description
     two cell searches agree: the default (rows of the box grid where the
     mesh is one) and 'cellSearch buckets' give every cell the same alpha_s
     to 1e-12 (they differ only in the order of a cut cell's corner sum).
+    Last, a polydisperse set (radii R (1 +- 0.05), quasi-random positions)
+    in one update: every rank holds the level-set calibration of every
+    radius, also of the spheres far from its cells, each equal bit for bit
+    to the calibration of the first sphere of that R/h done here, and
+    every sphere's volume is within the tolerance.
     Exits 1 when an error exceeds -tolerance (default 5e-3).
 
 Usage
@@ -91,7 +96,61 @@ int main(int argc, char *argv[])
         << worstJump << " (tolerance 1e-3), max |alpha_s - alpha_s(buckets)| = "
         << worstSearch << " (tolerance 1e-12)" << endl;
 
-    const bool pass = worst < tol && worstJump < 1e-3 && worstSearch < 1e-12;
+    // Polydisperse: the ranks share the calibrations out and exchange them
+    const label nPoly = 24;
+    List<ibParticle> poly(nPoly);
+    forAll(poly, k)
+    {
+        const scalar g1 = 0.7548776662466927, g2 = 0.5698402909980532;
+        poly[k].id = k;
+        poly[k].radius = R*(0.95 + 0.1*std::fmod(0.2 + k*0.6180339887498949, 1.0));
+        poly[k].centre = point
+        (
+            bb.min().x() + bb.span().x()*std::fmod(0.4 + k*g1, 1.0),
+            bb.min().y() + bb.span().y()*std::fmod(0.6 + k*g2, 1.0),
+            bb.min().z() + bb.span().z()*std::fmod(0.9 + k*(g1 + g2), 1.0)
+        );
+    }
+    ib.update(poly);
+    const List<scalar> polyVolumes = ib.particleVolumes();
+    label calibrationMismatches = 0;
+    scalar worstPoly = 0;
+    forAll(poly, k)
+    {
+        const scalar Rk = poly[k].radius;
+        // the first sphere of this R/h: the radius that was calibrated
+        label first = 0;
+        while
+        (
+            levelSetSolidFraction::key(poly[first].radius, h)
+         != levelSetSolidFraction::key(Rk, h)
+        )
+        {
+            ++first;
+        }
+        const bool same =
+            ib.levelSet().calibrated(Rk, h)
+         && ib.levelSet().levelSetRadius(Rk, h)
+         == levelSetSolidFraction::calibrate(poly[first].radius, h)*h;
+        if (!same)
+        {
+            ++calibrationMismatches;
+        }
+        worstPoly = max
+        (
+            worstPoly,
+            mag(polyVolumes[k]/(4.0/3.0*constant::mathematical::pi*pow3(Rk)) - 1)
+        );
+    }
+    reduce(calibrationMismatches, sumOp<label>());
+    Info<< "polydisperse: " << nPoly << " radii, calibrations differing from"
+        << " the local one (all ranks) = " << calibrationMismatches
+        << ", max |volume error| = " << worstPoly << " (tolerance " << tol
+        << ")" << endl;
+
+    const bool pass =
+        worst < tol && worstJump < 1e-3 && worstSearch < 1e-12
+     && calibrationMismatches == 0 && worstPoly < tol;
     Info<< (pass ? "PASS" : "FAIL") << endl;
     return pass ? 0 : 1;
 }

@@ -242,6 +242,69 @@ Foam::scalar Foam::immersedBoundary::brinkmanRatio
 }
 
 
+void Foam::immersedBoundary::calibrateLevelSets()
+{
+    // Every rank holds every particle, but covers only those near its
+    // cells: calibrated on demand (levelSetRadius), a rank would calibrate
+    // each radius on arrival, in whichever step a particle first comes
+    // near it (1-2 ms a radius: with 5 % polydispersity every particle has
+    // its own), and the radii near several ranks on each of them. Here
+    // all radii are calibrated before the first cover, each on one rank,
+    // and the results exchanged. The radii to calibrate are listed in
+    // particle order, the first particle of each R/h (serially the radius
+    // the on-demand calibration took). The particles are the same on every
+    // rank and so are the caches (only this fills them: coverImage then
+    // finds every radius), so the list is too, and an empty one needs no
+    // communication: nothing is exchanged in a step without new radii.
+    DynamicList<scalar> radii;
+    labelHashSet keys;
+    for (const ibParticle& particle : particles_)
+    {
+        const scalar R = particle.radius;
+        if
+        (
+            !levelSet_.calibrated(R, h_)
+         && keys.insert(levelSetSolidFraction::key(R, h_))
+        )
+        {
+            radii.append(R);
+        }
+    }
+    if (radii.empty())
+    {
+        return;
+    }
+
+    // Radius n on rank n mod nProcs
+    const label nProcs = Pstream::nProcs();
+    List<scalarList> ratios(nProcs);
+    DynamicList<scalar> mine;
+    for (label n = Pstream::myProcNo(); n < radii.size(); n += nProcs)
+    {
+        mine.append(levelSetSolidFraction::calibrate(radii[n], h_));
+    }
+    ratios[Pstream::myProcNo()] = mine;
+    Pstream::gatherList(ratios);
+    Pstream::scatterList(ratios);
+    label received = 0;
+    for (const scalarList& r : ratios)
+    {
+        received += r.size();
+    }
+    if (received != radii.size())
+    {
+        FatalErrorInFunction
+            << "The ranks calibrated " << received << " level-set radii for "
+            << radii.size() << " radii missing on this rank: their particle"
+            << " sets differ" << abort(FatalError);
+    }
+    forAll(radii, n)
+    {
+        levelSet_.setCalibration(radii[n], h_, ratios[n % nProcs][n/nProcs]);
+    }
+}
+
+
 void Foam::immersedBoundary::coverImage
 (
     const label p,
@@ -376,6 +439,7 @@ void Foam::immersedBoundary::update(const UList<ibParticle>& particles)
     imageCentres_.setSize(particles_.size());
 
     const scalar cpuStart = threadCpuSeconds();
+    calibrateLevelSets();
 
     // Rank-local: every rank holds all particles (the DEM state is
     // replicated), but only the images that can reach one of its own cells

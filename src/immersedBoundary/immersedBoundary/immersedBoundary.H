@@ -379,6 +379,10 @@ private:
         //- Cells of one image of one particle, appended to covers_[p]
         void coverImage(const label p, const point& imageCentre);
 
+        //- Calibrate the level-set radius of every particle radius not yet
+        //  cached, the radii shared out between the ranks (collective)
+        void calibrateLevelSets();
+
         //- Semi-implicit coupling coefficients of each particle (per unit
         //  density, this rank's cells) for the momentum matrix UEqn and
         //  its diagonal A = UEqn.A()
@@ -501,6 +505,12 @@ public:
         const periodicImages& periodic() const
         {
             return periodic_;
+        }
+
+        //- The level-set calibrations made so far (calibrateLevelSets)
+        const levelSetSolidFraction& levelSet() const
+        {
+            return levelSet_;
         }
 
         //- Cell size h = cbrt(smallest cell volume) [m] (the calibration

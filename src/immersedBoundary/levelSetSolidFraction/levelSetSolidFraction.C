@@ -67,23 +67,12 @@ Foam::scalar Foam::levelSetSolidFraction::meanVolumeError
 }
 
 
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-Foam::scalar Foam::levelSetSolidFraction::levelSetRadius
+Foam::scalar Foam::levelSetSolidFraction::calibrate
 (
     const scalar R,
     const scalar h
-) const
+)
 {
-    // Cache per R/h to 1e-6 (polydisperse packings have many radii, but
-    // the calibration is cheap and computed once per particle at most)
-    const label key = label(std::round(R/h*1e6));
-    const auto iter = calibration_.cfind(key);
-    if (iter.found())
-    {
-        return iter()*h;
-    }
-
     // Secant iteration on the level-set radius (in units of h)
     const scalar r = R/h;
     scalar x0 = r, x1 = r*1.02;
@@ -95,9 +84,50 @@ Foam::scalar Foam::levelSetSolidFraction::levelSetRadius
         x0 = x1; f0 = f1;
         x1 = x2; f1 = meanVolumeError(r, x1, 1.0);
     }
+    return x1;
+}
 
-    calibration_.set(key, x1);
-    return x1*h;
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::levelSetSolidFraction::levelSetRadius
+(
+    const scalar R,
+    const scalar h
+) const
+{
+    // Cache per R/h to 1e-6 (polydisperse packings have many radii, but
+    // the calibration is cheap and computed once per particle at most)
+    const label k = key(R, h);
+    const auto iter = calibration_.cfind(k);
+    if (iter.found())
+    {
+        return iter()*h;
+    }
+    const scalar ratio = calibrate(R, h);
+    calibration_.set(k, ratio);
+    return ratio*h;
+}
+
+
+bool Foam::levelSetSolidFraction::calibrated
+(
+    const scalar R,
+    const scalar h
+) const
+{
+    return calibration_.found(key(R, h));
+}
+
+
+void Foam::levelSetSolidFraction::setCalibration
+(
+    const scalar R,
+    const scalar h,
+    const scalar ratio
+)
+{
+    calibration_.set(key(R, h), ratio);
 }
 
 

@@ -35,6 +35,8 @@ SourceFiles
 #include "labelList.H"
 #include "Map.H"
 
+#include <cmath>
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
@@ -85,11 +87,32 @@ public:
         );
 
 
+        //- The cache key of R/h: R/h to 1e-6 (radii with one key share a
+        //  calibration)
+        static label key(const scalar R, const scalar h)
+        {
+            return label(std::round(R/h*1e6));
+        }
+
+        //- The calibration itself (secant iteration on meanVolumeError):
+        //  R_ls/h for a sphere of radius R on cubic cells of size h
+        static scalar calibrate(const scalar R, const scalar h);
+
+
     // Member functions
 
         //- Level-set radius that gives the exact mean sphere volume for a
-        //  sphere of radius R on cubic cells of size h
+        //  sphere of radius R on cubic cells of size h (calibrated here on
+        //  the first call for its R/h)
         scalar levelSetRadius(const scalar R, const scalar h) const;
+
+        //- Whether R/h has a cached calibration
+        bool calibrated(const scalar R, const scalar h) const;
+
+        //- Cache the calibration ratio = R_ls/h of R/h, computed elsewhere
+        //  (immersedBoundary::calibrateLevelSets shares the work of many
+        //  radii between the ranks)
+        void setCalibration(const scalar R, const scalar h, const scalar ratio);
 };
 
 } // End namespace Foam
