@@ -10,9 +10,16 @@ namespace dem {
 
 namespace {
 
-// relative residual |b - A u|/|b| of the conjugate-gradient solve; a solve that stalls above
-// acceptedError (round-off in a very ill-conditioned network) is an error
-constexpr double cgTolerance = 1e-12;
+// relative residual |b - A u|/|b| of the conjugate-gradient solve. The residual is an impulse
+// that no pair exchanges and a velocity error that no film damps, and each solve starts from the
+// previous solve's change (solveAndStore), so that its error is not the same from step to step:
+// at 1e-10 the momentum of a dense gas drifted by 7e-12 in 2000 sub-steps (dem.Momentum); at
+// 1e-12 the kinetic energy of a squeeze film at zeta_min oscillated by 2-4e-12 from one advance to
+// the next (dem.ImplicitLubrication); at 1e-13 two shear-cell runs 1e-13 apart in their pressure
+// drifted apart 3 times faster than from the kicked velocities alone (U 1.6e-5 after 50 steps,
+// case.shearCell.pressureSolvers). 1e-14 costs 4 iterations more than 1e-13. A solve that stalls
+// above acceptedError (round-off in a very ill-conditioned network) is an error.
+constexpr double cgTolerance = 1e-14;
 constexpr double acceptedError = 1e-8;
 
 } // namespace
@@ -82,12 +89,14 @@ void ImplicitDamping::assignDofs(const ParticleStore& P, const std::vector<Rigid
     particleDof_.assign(P.size(), -1);
     groupDof_.assign(3 * groups.size(), -1);
     dofMass_.clear();
+    freeBodies_.clear();
     auto involve = [&](std::size_t i) {
         const int g = P.group[i];
         if (g < 0) {
             if (particleDof_[i] >= 0) return;
             particleDof_[i] = static_cast<long>(dofMass_.size());
             dofMass_.insert(dofMass_.end(), 3, P.mass[i]);
+            freeBodies_.push_back(i);
             return;
         }
         // a free axis of a rigid group is one unknown with the group mass
@@ -112,8 +121,7 @@ void ImplicitDamping::assignDofs(const ParticleStore& P, const std::vector<Rigid
 void ImplicitDamping::gatherVelocities(const ParticleStore& P, const std::vector<RigidGroup>& groups)
 {
     u_.resize(ndof_);
-    for (std::size_t i = 0; i < P.size(); ++i)
-        if (P.group[i] < 0 && particleDof_[i] >= 0) u_.segment<3>(particleDof_[i]) = P.v[i];
+    for (const std::size_t i : freeBodies_) u_.segment<3>(particleDof_[i]) = P.v[i];
     for (std::size_t g = 0; g < groups.size(); ++g)
         for (int a = 0; a < 3; ++a)
             if (groupDof_[3 * g + a] >= 0) u_[groupDof_[3 * g + a]] = groups[g].velocity[a];
@@ -138,7 +146,9 @@ int ImplicitDamping::pairRow(const ParticleStore& P, const LubricatedPair& p, lo
 }
 
 // The operator's pieces for the current pairs, tau and drag: each pair's row, the diagonal part
-// M/tau + K and the Jacobi preconditioner 1/diag(M/tau + C + K).
+// M/tau + K, and the block-Jacobi preconditioner: per free particle the inverse of its 3 x 3
+// diagonal block M/tau + K + sum c n n^T (the films' directions, which the diagonal alone does
+// not see), 1/diag for the unknowns of rigid groups and of particles in no pair (drag only).
 void ImplicitDamping::linearise(const ParticleStore& P, double tau, bool drag)
 {
     massDrag_.resize(ndof_);
@@ -153,30 +163,92 @@ void ImplicitDamping::linearise(const ParticleStore& P, double tau, bool drag)
             }
         }
     invDiagonal_ = massDrag_;
+    // blocks for the free particles of the pairs (the others' block is diagonal: 1/diag is
+    // exact there, and cheaper); blockOf_ is -1 except for the current blocks
+    if (blockOf_.size() != P.size()) blockOf_.assign(P.size(), -1);
+    for (const std::size_t i : blockBodies_) blockOf_[i] = -1;
+    blockBodies_.clear();
+    blockDof_.clear();
+    blockInverse_.clear();
+    auto addBlock = [&](std::size_t i) {
+        if (P.group[i] >= 0 || blockOf_[i] >= 0) return;
+        blockOf_[i] = static_cast<long>(blockDof_.size());
+        blockBodies_.push_back(i);
+        blockDof_.push_back(particleDof_[i]);
+        blockInverse_.push_back(massDrag_.segment<3>(particleDof_[i]).asDiagonal());
+    };
+    for (const LubricatedPair& p : pairs_) {
+        addBlock(p.i);
+        if (p.j >= 0) addBlock(static_cast<std::size_t>(p.j));
+    }
     rows_.resize(pairs_.size());
     for (std::size_t k = 0; k < pairs_.size(); ++k) {
+        const LubricatedPair& p = pairs_[k];
         PairRow& row = rows_[k];
-        row.m = pairRow(P, pairs_[k], row.col, row.b);
-        row.c = pairs_[k].c;
+        row.m = pairRow(P, p, row.col, row.b);
+        row.c = p.c;
+        // the common cases (a free particle and a free particle, a wall or a fixed body) as
+        // contiguous blocks of three (applyOperator)
+        const bool iFree = blockOf_[p.i] >= 0;
+        const bool jFree = p.j >= 0 && blockOf_[static_cast<std::size_t>(p.j)] >= 0;
+        row.blocks = iFree && jFree && row.m == 6 ? 2 : iFree && row.m == 3 ? 1 : 0;
         for (int r = 0; r < row.m; ++r) invDiagonal_[row.col[r]] += row.c * row.b[r] * row.b[r];
+        const Mat3 cnn = p.c * p.n * p.n.transpose();
+        if (iFree) blockInverse_[static_cast<std::size_t>(blockOf_[p.i])] += cnn;
+        if (jFree) blockInverse_[static_cast<std::size_t>(blockOf_[static_cast<std::size_t>(p.j)])] += cnn;
     }
     invDiagonal_ = invDiagonal_.cwiseInverse();
+    for (std::size_t b = 0; b < blockDof_.size(); ++b) {
+        blockInverse_[b] = blockInverse_[b].inverse().eval();
+        invDiagonal_.segment<3>(blockDof_[b]).setZero();   // the block's unknowns: blockInverse_
+    }
+}
+
+// z = preconditioner r (block Jacobi, linearise)
+void ImplicitDamping::precondition(const Eigen::VectorXd& r, Eigen::VectorXd& z) const
+{
+    z = invDiagonal_.cwiseProduct(r);
+    for (std::size_t b = 0; b < blockDof_.size(); ++b)
+        z.segment<3>(blockDof_[b]) = blockInverse_[b] * r.segment<3>(blockDof_[b]);
 }
 
 // y = (M/tau + K + sum_pairs c b b^T) x
 void ImplicitDamping::applyOperator(const Eigen::VectorXd& x, Eigen::VectorXd& y) const
 {
     y = massDrag_.cwiseProduct(x);
+    const double* const X = x.data();
+    double* const Y = y.data();
     for (const PairRow& row : rows_) {
+        const double* const b = row.b;
+        if (row.blocks == 2) {   // b = (n, -n) on two blocks of three
+            const double* xi = X + row.col[0];
+            const double* xj = X + row.col[3];
+            const double s = row.c * (b[0] * (xi[0] - xj[0]) + b[1] * (xi[1] - xj[1]) + b[2] * (xi[2] - xj[2]));
+            double* yi = Y + row.col[0];
+            double* yj = Y + row.col[3];
+            for (int a = 0; a < 3; ++a) {
+                yi[a] += s * b[a];
+                yj[a] -= s * b[a];
+            }
+            continue;
+        }
+        if (row.blocks == 1) {   // b = n on one block of three
+            const double* xi = X + row.col[0];
+            const double s = row.c * (b[0] * xi[0] + b[1] * xi[1] + b[2] * xi[2]);
+            double* yi = Y + row.col[0];
+            for (int a = 0; a < 3; ++a) yi[a] += s * b[a];
+            continue;
+        }
         double s = 0.0;
-        for (int r = 0; r < row.m; ++r) s += row.b[r] * x[row.col[r]];
+        for (int r = 0; r < row.m; ++r) s += b[r] * X[row.col[r]];
         s *= row.c;
-        for (int r = 0; r < row.m; ++r) y[row.col[r]] += s * row.b[r];
+        for (int r = 0; r < row.m; ++r) Y[row.col[r]] += s * b[r];
     }
 }
 
-// Jacobi-preconditioned conjugate gradients on (M/tau + C + K) u = rhs from the guess in u_
-// (Saad 2003, Algorithm 9.1), stopped at |rhs - A u| <= cgTolerance |rhs|.
+// Preconditioned conjugate gradients on (M/tau + C + K) u = rhs from the guess in u_ (Saad
+// 2003, Algorithm 9.1; the preconditioner: precondition), stopped at
+// |rhs - A u| <= cgTolerance |rhs|.
 void ImplicitDamping::conjugateGradients()
 {
     const double rhsNorm2 = rhs_.squaredNorm();
@@ -192,7 +264,7 @@ void ImplicitDamping::conjugateGradients()
     double r2 = r_.squaredNorm();
     const long maxIterations = 2 * ndof_ + 100;
     if (r2 > threshold) {
-        z_ = invDiagonal_.cwiseProduct(r_);
+        precondition(r_, z_);
         p_ = z_;
         double rz = r_.dot(z_);
         while (iterations_ < maxIterations) {
@@ -203,7 +275,7 @@ void ImplicitDamping::conjugateGradients()
             ++iterations_;
             r2 = r_.squaredNorm();
             if (r2 <= threshold) break;
-            z_ = invDiagonal_.cwiseProduct(r_);
+            precondition(r_, z_);
             const double rzNew = r_.dot(z_);
             p_ = z_ + (rzNew / rz) * p_;
             rz = rzNew;
@@ -241,15 +313,34 @@ void ImplicitDamping::assembleRhs(const ParticleStore& P, const std::vector<Rigi
 
 void ImplicitDamping::solveAndStore(ParticleStore& P, std::vector<RigidGroup>& groups)
 {
-    conjugateGradients();   // from the velocities after the half kick (u_)
+    // First guess: the velocities after the half kick (u_) plus the change the previous solve of
+    // this advance made to the same bodies. The change is what the films take from the kick,
+    // and the kicks of successive half steps are nearly equal. At St = 0.01 (tutorial cell,
+    // 1 Pa s) this and the block preconditioner take 38.5 iterations per solve to 1e-14, where
+    // Jacobi from the kicked velocities took 49.3 to 1e-12 (doc/dem.md "Cost").
+    uKick_ = u_;
+    if (change_.size() != P.size()) change_.assign(P.size(), Vec3::Zero());
+    if (haveChange_) {
+        for (const std::size_t i : freeBodies_) u_.segment<3>(particleDof_[i]) += change_[i];
+        for (std::size_t k = 0; k < groupDof_.size(); ++k)
+            if (groupDof_[k] >= 0) u_[groupDof_[k]] += groupChange_[k];
+    }
+    conjugateGradients();
+    // change_ is zero except for the bodies of the last solve
+    for (const std::size_t i : changedBodies_) change_[i].setZero();
+    for (const std::size_t i : freeBodies_)
+        change_[i] = u_.segment<3>(particleDof_[i]) - uKick_.segment<3>(particleDof_[i]);
+    changedBodies_ = freeBodies_;
+    groupChange_.assign(groupDof_.size(), 0.0);
+    for (std::size_t k = 0; k < groupDof_.size(); ++k)
+        if (groupDof_[k] >= 0) groupChange_[k] = u_[groupDof_[k]] - uKick_[groupDof_[k]];
+    haveChange_ = true;
     if (!(error_ <= acceptedError))
         throw std::runtime_error("libdem implicit lubrication/drag: conjugate gradients reached a relative "
                                  "residual of " + formatDouble(error_) + " after " +
                                  std::to_string(iterations_) + " iterations (" + std::to_string(ndof_) +
                                  " unknowns)");
-    for (std::size_t i = 0; i < P.size(); ++i)
-        if (P.group[i] < 0 && particleDof_[i] >= 0)
-            P.v[i] = u_.segment<3>(particleDof_[i]);
+    for (const std::size_t i : freeBodies_) P.v[i] = u_.segment<3>(particleDof_[i]);
     for (std::size_t g = 0; g < groups.size(); ++g) {
         bool moved = false;
         for (int a = 0; a < 3; ++a) {

@@ -7,10 +7,12 @@
 // b = n^T (S_i - S_j), c_ij = 6 pi eta_f R*^2/max(zeta, zeta_min) (B17 eq. 9), K the drag
 // coefficients Kt; prescribed velocities (walls, prescribed/fixed group axes, the rotation of
 // freely rotating groups) enter the right-hand side. M/tau + C + K is symmetric positive
-// definite: solved with Jacobi-preconditioned conjugate gradients (physics.md "Lubrication
-// stiffness"; Hestenes & Stiefel 1952), matrix-free: the operator is applied pair by pair from
-// each pair's row b (<= 6 unknowns), so that nothing is assembled or sorted per sub-step
-// (doc/dem.md "Cost"). The rotational drag Kr is a per-particle division.
+// definite: solved with block-Jacobi-preconditioned conjugate gradients (physics.md
+// "Lubrication stiffness"; Hestenes & Stiefel 1952; 3 x 3 blocks per free particle, Saad 2003,
+// sec. 10.2), matrix-free: the operator is applied pair by pair from each pair's row b (<= 6
+// unknowns), so that nothing is assembled or sorted per sub-step, from the kicked velocities
+// plus the previous solve's change (doc/dem.md "Cost"). The rotational drag Kr is a
+// per-particle division.
 #pragma once
 
 #include "dem/contact/ContactLaw.hpp"
@@ -21,6 +23,7 @@
 #include "dem/Wall.hpp"
 
 #include <Eigen/Core>
+#include <Eigen/LU>
 
 #include <vector>
 
@@ -39,6 +42,7 @@ struct LubricatedPair {
 // unknowns col[0..m).
 struct PairRow {
     int m = 0;
+    int blocks = 0;   // 2: b = (n, -n) on two free particles' blocks of three; 1: b = n on one; 0: other
     long col[6] = {0, 0, 0, 0, 0, 0};
     double b[6] = {0, 0, 0, 0, 0, 0};
     double c = 0.0;
@@ -65,6 +69,9 @@ public:
     void apply(ParticleStore& P, std::vector<RigidGroup>& groups, const std::vector<Wall>& walls, double tau,
                bool drag, bool reuseMatrix, bool stress, bool endOfSubstep, Diagnostics& diag);
 
+    // the next solve starts from the kicked velocities alone (System::advance, at every
+    // advance: a restart then continues bit for bit)
+    void forgetPreviousChange() { haveChange_ = false; }
     // conjugate-gradient statistics of the last solve
     int lastIterations() const { return iterations_; }
     double lastError() const { return error_; }
@@ -75,6 +82,7 @@ private:
     void assignDofs(const ParticleStore& P, const std::vector<RigidGroup>& groups, bool drag);
     void gatherVelocities(const ParticleStore& P, const std::vector<RigidGroup>& groups);
     int pairRow(const ParticleStore& P, const LubricatedPair& p, long* col, double* b) const;
+    void precondition(const Eigen::VectorXd& r, Eigen::VectorXd& z) const;
     void linearise(const ParticleStore& P, double tau, bool drag);
     void applyOperator(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
     void conjugateGradients();
@@ -91,10 +99,22 @@ private:
     long ndof_ = 0;
     std::vector<PairRow> rows_;   // one per pair of pairs_, same order
     Eigen::VectorXd massDrag_;    // M/tau + K: the diagonal part of the operator
-    Eigen::VectorXd invDiagonal_; // Jacobi preconditioner: 1/diag(M/tau + C + K)
+    Eigen::VectorXd invDiagonal_; // preconditioner: 1/diag(M/tau + C + K) outside the blocks, 0 in them
     Eigen::VectorXd rhs_, u_;
     Eigen::VectorXd r_, z_, p_, q_;   // conjugate-gradient work vectors
     std::vector<Vec3> force_;   // scratch: implicit force on each particle (torque of rotating groups)
+    std::vector<long> blockDof_;     // block Jacobi: first unknown of each free particle's block
+    std::vector<Mat3> blockInverse_; // and the inverse of its 3 x 3 diagonal block
+    std::vector<long> blockOf_;      // per particle: its block, -1 if none
+    std::vector<std::size_t> blockBodies_;   // the particles with a block
+    std::vector<std::size_t> freeBodies_;    // the free particles with unknowns (assignDofs)
+    // first guess of a solve: the velocities after the half kick plus the change the previous
+    // solve of the advance made (per free particle, per group axis); none at an advance's start
+    Eigen::VectorXd uKick_;
+    std::vector<Vec3> change_;       // per particle, zero but for changedBodies_
+    std::vector<std::size_t> changedBodies_;
+    std::vector<double> groupChange_;
+    bool haveChange_ = false;
     int iterations_ = 0;
     double error_ = 0.0;
 };

@@ -399,6 +399,7 @@ void System::advance(double dtFluid)
     for (auto& f : P_.fWithheld) f.setZero();
     for (auto& t : P_.tWithheld) t.setZero();
     diag_.beginAdvance();
+    damping_.forgetPreviousChange();
     for (long s = 0; s < n; ++s) substep(h, s == 0, s == n - 1);
     diag_.endAdvance();
     if (withholdsHydrodynamics_) {   // withheld impulse -> mean over the fluid step
