@@ -635,8 +635,14 @@ void Foam::immersedBoundary::couplingCoefficients
     const scalar rDeltaT = 1/mesh_.time().deltaTValue();
     const scalar lambda = viscousScreeningNumber();
 
-    // Particle p's cover entry per cell (-1: not covered by p)
-    labelList coverOf(mesh_.nCells(), -1);
+    // Particle p's cover entry per cell (-1: not covered by p); every entry
+    // set below is reset before the next particle
+    if (coverOf_.size() != mesh_.nCells())
+    {
+        coverOf_.setSize(mesh_.nCells());
+        coverOf_ = -1;
+    }
+    labelList& coverOf = coverOf_;
 
     forAll(particles_, p)
     {

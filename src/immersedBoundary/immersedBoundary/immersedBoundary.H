@@ -266,6 +266,11 @@ private:
         //  computeForcing where lineariseLoads_, reduced with the loads
         List<vector> couplingCoeffs_;
 
+        //- Scratch of couplingCoefficients: per cell the cover entry of the
+        //  particle in hand, -1 elsewhere (kept between calls, all -1
+        //  there: a whole-mesh list per call cost O(cells) per step)
+        labelList coverOf_;
+
         //- Whether this step's loads carry their linearisation (a
         //  semi-implicit step): the coefficients cost a pass over the
         //  covered cells' faces per corrector, which an explicit step does
