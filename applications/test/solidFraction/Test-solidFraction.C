@@ -54,18 +54,24 @@ int main(int argc, char *argv[])
     const scalar exact = 4.0/3.0*constant::mathematical::pi*pow3(R);
     const boundBox& bb = ib.periodic().bounds();
 
+    // Point n of a golden-ratio sequence over the whole box, from offset
+    // (fractions of the box): positions near and across the cyclic patches
+    // are included
+    const auto boxPoint = [&bb](const vector& offset, const label n)
+    {
+        const scalar g1 = 0.7548776662466927, g2 = 0.5698402909980532;
+        return point
+        (
+            bb.min().x() + bb.span().x()*std::fmod(offset.x() + n*g1, 1.0),
+            bb.min().y() + bb.span().y()*std::fmod(offset.y() + n*g2, 1.0),
+            bb.min().z() + bb.span().z()*std::fmod(offset.z() + n*(g1 + g2), 1.0)
+        );
+    };
+
     scalar worst = 0, worstJump = 0, worstSearch = 0;
     for (label s = 0; s < nSamples; ++s)
     {
-        // Golden-ratio sequence over the whole box: positions near and
-        // across the cyclic patches are included
-        const scalar g1 = 0.7548776662466927, g2 = 0.5698402909980532;
-        point c
-        (
-            bb.min().x() + bb.span().x()*std::fmod(0.1 + s*g1, 1.0),
-            bb.min().y() + bb.span().y()*std::fmod(0.3 + s*g2, 1.0),
-            bb.min().z() + bb.span().z()*std::fmod(0.7 + s*(g1 + g2), 1.0)
-        );
+        point c = boxPoint(vector(0.1, 0.3, 0.7), s);
         ibParticle p;
         p.id = 0;
         p.radius = R;
@@ -101,15 +107,9 @@ int main(int argc, char *argv[])
     List<ibParticle> poly(nPoly);
     forAll(poly, k)
     {
-        const scalar g1 = 0.7548776662466927, g2 = 0.5698402909980532;
         poly[k].id = k;
         poly[k].radius = R*(0.95 + 0.1*std::fmod(0.2 + k*0.6180339887498949, 1.0));
-        poly[k].centre = point
-        (
-            bb.min().x() + bb.span().x()*std::fmod(0.4 + k*g1, 1.0),
-            bb.min().y() + bb.span().y()*std::fmod(0.6 + k*g2, 1.0),
-            bb.min().z() + bb.span().z()*std::fmod(0.9 + k*(g1 + g2), 1.0)
-        );
+        poly[k].centre = boxPoint(vector(0.4, 0.6, 0.9), k);
     }
     ib.update(poly);
     const List<scalar> polyVolumes = ib.particleVolumes();
