@@ -17,6 +17,10 @@ struct DiagnosticsRequest {
     bool any() const { return stress || record || groups; }
 };
 
+// The law's lubrication is the squeeze film that the implicit solve can take a part of
+template <class Law>
+constexpr bool hasReynoldsFilm = std::is_same_v<typename Law::LubricationModel, ReynoldsLubrication>;
+
 // Diagnostics of one particle pair: plate-group forces by kind, the stress sum r (x) f
 // (r = x_i - x_j, f the force on i) and the contact record.
 void accountPair(Diagnostics& diag, const DiagnosticsRequest& want, long i, long j, int gi, int gj, const Vec3& d,
@@ -52,7 +56,7 @@ void accountPair(Diagnostics& diag, const DiagnosticsRequest& want, long i, long
 template <class Law, bool Diagnose>
 void pairLoop(const Law& law, ParticleStore& P, const std::vector<double>& invContactMass, NeighbourList& nl,
               double h, double lubricationStep, const DiagnosticsRequest& want, Diagnostics& diag,
-              ContactCounts& counts)
+              ContactCounts& counts, std::vector<LubricatedPair>* implicitPairs)
 {
     const std::size_t N = P.size();
     const double extra = law.extraCutoff();
@@ -111,6 +115,14 @@ void pairLoop(const Law& law, ParticleStore& P, const std::vector<double>& invCo
             }
             PairForces out;
             law.evaluate(in, st, h, out);
+            if constexpr (hasReynoldsFilm<Law>) {
+                // the film's implicit part, as ImplicitDamping::collectPairs computes it
+                if (implicitPairs && in.gap > 0.0) {
+                    const double c = law.lubrication.implicitResistance(
+                        law.lubrication.resistance(in.gap, in.Reff), in.meff, lubricationStep);
+                    if (c > 0.0) implicitPairs->push_back({i, static_cast<long>(j), (d / r).vec(), d.vec(), c});
+                }
+            }
             const P3 Fn = out.fn * in.n;
             P3 F = Fn + out.ft;
             if constexpr (Law::lubricates) F = F + out.flub * in.n;
@@ -128,7 +140,10 @@ void pairLoop(const Law& law, ParticleStore& P, const std::vector<double>& invCo
             } else {
                 nLub += 1;
             }
-            if (Diagnose && want.any())
+            // only pairs with something to record: with group sums alone (the shear cell's
+            // plates, no stress sums) most pairs are of two particles of no group, and the
+            // call per pair was 11 % of the DEM stage there (benchmarks/ibmOverhead)
+            if (Diagnose && (want.stress || want.record || (groups && (gi >= 0 || P.group[j] >= 0))))
                 accountPair(diag, want, static_cast<long>(i), static_cast<long>(j), gi, P.group[j], d.vec(), invr,
                             in.n.vec(), out.fn, Fn.vec(), out.ft.vec(), out.flub, in.gap, out.status);
         }
@@ -146,7 +161,7 @@ void pairLoop(const Law& law, ParticleStore& P, const std::vector<double>& invCo
 template <class Law>
 void wallLoop(const Law& law, ParticleStore& P, const std::vector<Wall>& walls, std::vector<ContactState>& wallHistory,
               double h, double lubricationStep, const DiagnosticsRequest& want, Diagnostics& diag,
-              ContactCounts& counts)
+              ContactCounts& counts, std::vector<LubricatedPair>* implicitPairs)
 {
     const std::size_t N = P.size(), nw = walls.size();
     const double extra = law.extraCutoff();
@@ -177,6 +192,13 @@ void wallLoop(const Law& law, ParticleStore& P, const std::vector<Wall>& walls, 
             in.rhoP = P.density[i];
             in.D = 2.0 * Ri;
             law.evaluate(in, st, h, out);
+            if constexpr (hasReynoldsFilm<Law>) {
+                if (implicitPairs && gap > 0.0) {   // R* = R_i, m* = m_i (collectPairs)
+                    const double c =
+                        law.lubrication.implicitResistance(law.lubrication.resistance(gap, Ri), P.mass[i], lubricationStep);
+                    if (c > 0.0) implicitPairs->push_back({i, -1 - static_cast<long>(w), W.normal, dist * W.normal, c});
+                }
+            }
             const P3 Fn = out.fn * in.n;
             const P3 Fl = out.flub * in.n;
             addTo(P.fContact[i], (Fn + out.ft) + Fl);
@@ -229,16 +251,19 @@ void computeContactForces(ParticleStore& P, const std::vector<double>& invContac
         P.hydroWithheld[i] = 0;
     }
     const DiagnosticsRequest want{opt.stress, diag.recording(), diag.groupCount() > 0};
+    if (opt.implicitPairs) opt.implicitPairs->clear();
     ContactCounts counts;
     // one dispatch per evaluation: the loops below are instantiated for the law's sub-models
     law.visit([&](const auto& composed) {
         using Law = std::decay_t<decltype(composed)>;
         if (want.any() || opt.generic)
-            pairLoop<Law, true>(composed, P, invContactMass, nl, h, opt.lubricationStep, want, diag, counts);
+            pairLoop<Law, true>(composed, P, invContactMass, nl, h, opt.lubricationStep, want, diag, counts,
+                                 opt.implicitPairs);
         else
-            pairLoop<Law, false>(composed, P, invContactMass, nl, h, opt.lubricationStep, want, diag, counts);
+            pairLoop<Law, false>(composed, P, invContactMass, nl, h, opt.lubricationStep, want, diag, counts,
+                                  opt.implicitPairs);
         if (!walls.empty())
-            wallLoop(composed, P, walls, wallHistory, h, opt.lubricationStep, want, diag, counts);
+            wallLoop(composed, P, walls, wallHistory, h, opt.lubricationStep, want, diag, counts, opt.implicitPairs);
     });
     diag.addCounts(counts);
 }

@@ -4,6 +4,7 @@
 #include "dem/ContactHistory.hpp"
 #include "dem/contact/ContactLaw.hpp"
 #include "dem/Diagnostics.hpp"
+#include "dem/LubricatedPair.hpp"
 #include "dem/NeighbourList.hpp"
 #include "dem/ParticleStore.hpp"
 #include "dem/Wall.hpp"
@@ -16,6 +17,12 @@ struct ForceLoopOptions {
     bool stress = true;   // accumulate the stress sums
     bool generic = false; // always use the generic pair loop (no specialised fast path)
     double lubricationStep = 0.0;   // PairKinematics::lubricationStep (the DEM step)
+    // where not null (a law with implicit lubrication): cleared and filled with the separated
+    // pairs whose film resistance the implicit solve takes at the step lubricationStep, as
+    // ImplicitDamping::collectPairs finds them (same order, same arithmetic), so that the
+    // solve needs no second walk over the neighbour list (9 % of the DEM stage in
+    // benchmarks/ibmOverhead)
+    std::vector<LubricatedPair>* implicitPairs = nullptr;
 };
 
 // Overwrites P.fContact / P.tContact with the contact + lubrication forces of all pairs in

@@ -16,6 +16,7 @@
 #pragma once
 
 #include "dem/contact/ContactLaw.hpp"
+#include "dem/LubricatedPair.hpp"
 #include "dem/Diagnostics.hpp"
 #include "dem/NeighbourList.hpp"
 #include "dem/ParticleStore.hpp"
@@ -28,15 +29,6 @@
 #include <vector>
 
 namespace dem {
-
-// One pair inside the lubrication range (0 < gap <= cutoff) at the last force evaluation.
-struct LubricatedPair {
-    std::size_t i = 0;
-    long j = 0;                  // >= 0: particle; < 0: wall -1-j
-    Vec3 n = Vec3::Zero();       // unit normal from j to i
-    Vec3 branch = Vec3::Zero();  // x_i - x_j (periodic image); wall: centre minus its projection
-    double c = 0.0;              // the implicit part of the resistance c_ij [N s/m]
-};
 
 // The generalised row of a lubricated pair: g_n = b.u + (prescribed part) over its <= 6
 // unknowns col[0..m).
@@ -53,10 +45,12 @@ public:
     // The lubricated pairs at the current positions (neighbour list + walls), each with the part
     // of its resistance that the law integrates implicitly at the DEM step dt
     // (ReynoldsLubrication::implicitResistance, with the force loop's m*: invContactMass as in
-    // computeContactForces); pairs without such a part are left out.
+    // computeContactForces); pairs without such a part are left out. The force loop collects
+    // the same pairs into pairsToCollect() as it evaluates them (ForceLoopOptions::implicitPairs);
+    // this walk is for the positions of a checkpoint, where no forces are evaluated.
     void collectPairs(const ParticleStore& P, const std::vector<double>& invContactMass, const NeighbourList& nl,
                       const std::vector<Wall>& walls, const ReynoldsLubrication& lub, double dt);
-    void clearPairs() { pairs_.clear(); }
+    std::vector<LubricatedPair>& pairsToCollect() { return pairs_; }
     const std::vector<LubricatedPair>& pairs() const { return pairs_; }
 
     // Backward-Euler update over tau (= h/2) of the velocities coupled by the lubricated pairs

@@ -325,8 +325,8 @@ void System::evaluateForces(double h)
     fo.stress = opt_.computeStress;
     fo.generic = opt_.genericForceLoop;
     fo.lubricationStep = dt_;
+    if (law_.implicitLubrication()) fo.implicitPairs = &damping_.pairsToCollect();
     computeContactForces(P_, invContactMass_, nl_, walls_, wallHist_, law_, h, fo, diag_);
-    collectLubricatedPairs();
     // per-group external / body / load parts (the contact parts come from the force loop)
     for (std::size_t g = 0; g < groups_.size(); ++g) {
         GroupForces& G = diag_.groupSum(g);

@@ -408,6 +408,10 @@ void Foam::particleSuspension::buildSystem(const scalar nu)
     dem::SystemOptions opt(readDemOptions(dict));
     opt.gravity = toVec3(dict.getOrDefault<vector>("gravity", Zero));
     opt.fluidDensity = rhoFluid_;
+    // The rheometry takes the stress from the plates' forces by kind (the
+    // rigid groups' sums); libdem's per-sub-step stress sums r (x) f are
+    // read by nothing here and cost a pass per pair and sub-step
+    opt.computeStress = false;
 
     // The DEM box is the mesh's box, periodic where the mesh is
     const periodicImages& per = ib_.periodic();
