@@ -36,9 +36,7 @@ if (pimple.momentumPredictor())
 {
     if (ib)
     {
-        fvVectorMatrix UEqnIB(UEqn);
-        ib->addPenalty(UEqnIB, tAU());
-        solve(UEqnIB == -gradp);
+        ib->solvePenalisedPredictor(UEqn, tAU(), gradp);
     }
     else
     {

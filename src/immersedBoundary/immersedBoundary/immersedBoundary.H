@@ -454,10 +454,23 @@ public:
         //  Also starts the inner-momentum history from the current field.
         void imposeTargetVelocity(volVectorField& U);
 
-        //- Add the implicit penalty beta (u_t - U) to a momentum matrix
-        //  (the predictor's copy of UEqn); A: the diagonal UEqn.A() of the
-        //  matrix without the penalty
+        //- Add the implicit penalty beta (u_t - U) to a momentum matrix;
+        //  A: the diagonal UEqn.A() of the matrix without the penalty
         void addPenalty(fvVectorMatrix& UEqn, const volScalarField& A);
+
+        //- The momentum predictor: solve UEqn + penalty == -gradp for U and
+        //  leave UEqn as it was (the forcing and the pressure corrector need
+        //  the unpenalised matrix). The penalty and the pressure gradient go
+        //  into UEqn itself and its diagonal and source are then restored
+        //  from copies, bit for bit: solving a copy of the matrix cost two
+        //  copies of every coefficient per predictor (the copy and the tmp
+        //  of '=='), 1.4 % of a 2-rank step of benchmarks/ibmOverhead
+        void solvePenalisedPredictor
+        (
+            fvVectorMatrix& UEqn,
+            const volScalarField& A,
+            const volVectorField& gradp
+        );
 
         //- Explicit forcing density for the momentum equation UEqn, its
         //  A = UEqn.A() and H = UEqn.H() at the predicted velocity, and the

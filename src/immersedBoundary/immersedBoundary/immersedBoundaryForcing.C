@@ -60,6 +60,49 @@ void Foam::immersedBoundary::addPenalty
 }
 
 
+void Foam::immersedBoundary::solvePenalisedPredictor
+(
+    fvVectorMatrix& UEqn,
+    const volScalarField& A,
+    const volVectorField& gradp
+)
+{
+    // fvMatrix::solve restores its diagonal and does not touch the source,
+    // so these copies are all that the solve leaves changed
+    const vectorField source0(UEqn.source());
+    scalarField diag0(solidCells_.size());
+    {
+        const scalarField& diag = UEqn.diag();
+        forAll(solidCells_, k)
+        {
+            diag0[k] = diag[solidCells_[k]];
+        }
+    }
+
+    addPenalty(UEqn, A);
+
+    // '== -gradp' as fvMatrix's operator== adds it: source += V (-grad p)
+    {
+        const scalarField& V = mesh_.V();
+        const vectorField& g = gradp.primitiveField();
+        vectorField& source = UEqn.source();
+        forAll(source, celli)
+        {
+            source[celli] += V[celli]*(-g[celli]);
+        }
+    }
+
+    UEqn.solve();
+
+    UEqn.source() = source0;
+    scalarField& diag = UEqn.diag();
+    forAll(solidCells_, k)
+    {
+        diag[solidCells_[k]] = diag0[k];
+    }
+}
+
+
 void Foam::immersedBoundary::computeForcing
 (
     const fvVectorMatrix& UEqn,
