@@ -20,6 +20,9 @@
 #   ./run.sh [STRAIN] [JOBS]   (default 3 strain units, 1 point at a time;
 #                               JOBS points at once shares the cores, so the
 #                               seconds per strain are then not idle timings)
+#   POINTS="1000:0.1 1000:1" RESULTS=long.json ./run.sh 100
+#                              (some of the points, ETA_RATIO:ST, written to
+#                               RESULTS instead of results.json)
 #------------------------------------------------------------------------------
 set -eo pipefail
 cd "$(dirname "$0")"
@@ -30,7 +33,8 @@ jobs=${2:-1}
 work="$here/work"
 rm -rf "$work"; mkdir -p "$work"
 
-points="1000:0.01 1000:0.1 1000:1 10:10"
+points=${POINTS:-"1000:0.01 1000:0.1 1000:1 10:10"}
+results=${RESULTS:-results.json}
 for p in $points
 do
     eta=${p%%:*}; st=${p##*:}
@@ -46,5 +50,5 @@ do
     while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do sleep 5; done
 done
 wait
-/usr/bin/python3 "$here/collect.py" "$work" "$strain" > "$here/results.json"
-cat "$here/results.json"
+/usr/bin/python3 "$here/collect.py" "$work" "$strain" > "$here/$results"
+cat "$here/$results"
