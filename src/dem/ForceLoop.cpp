@@ -118,8 +118,7 @@ void pairLoop(const Law& law, ParticleStore& P, const std::vector<double>& invCo
             if constexpr (hasReynoldsFilm<Law>) {
                 // the film's implicit part, as ImplicitDamping::collectPairs computes it
                 if (implicitPairs && in.gap > 0.0) {
-                    const double c = law.lubrication.implicitResistance(
-                        law.lubrication.resistance(in.gap, in.Reff), in.meff, lubricationStep);
+                    const double c = law.lubrication.implicitResistanceAt(in.gap, in.Reff, in.meff, lubricationStep);
                     if (c > 0.0) implicitPairs->push_back({i, static_cast<long>(j), (d / r).vec(), d.vec(), c});
                 }
             }
@@ -194,8 +193,7 @@ void wallLoop(const Law& law, ParticleStore& P, const std::vector<Wall>& walls, 
             law.evaluate(in, st, h, out);
             if constexpr (hasReynoldsFilm<Law>) {
                 if (implicitPairs && gap > 0.0) {   // R* = R_i, m* = m_i (collectPairs)
-                    const double c =
-                        law.lubrication.implicitResistance(law.lubrication.resistance(gap, Ri), P.mass[i], lubricationStep);
+                    const double c = law.lubrication.implicitResistanceAt(gap, Ri, P.mass[i], lubricationStep);
                     if (c > 0.0) implicitPairs->push_back({i, -1 - static_cast<long>(w), W.normal, dist * W.normal, c});
                 }
             }

@@ -48,7 +48,7 @@ void ImplicitDamping::collectPairs(const ParticleStore& P, const std::vector<dou
             const double gap = r - Rs;
             if (!(gap > 0.0)) continue;   // touching: no lubrication force (B17 eq. 9)
             const double meff = effectiveMass(invContactMass[i], invContactMass[j], P.mass[i], P.mass[j]);
-            const double c = lub.implicitResistance(lub.resistance(gap, Ri * P.radius[j] / Rs), meff, dt);
+            const double c = lub.implicitResistanceAt(gap, Ri * P.radius[j] / Rs, meff, dt);
             if (c > 0.0) pairs_.push_back({i, static_cast<long>(j), d / r, d, c});
         }
     }
@@ -57,7 +57,7 @@ void ImplicitDamping::collectPairs(const ParticleStore& P, const std::vector<dou
             const double dist = walls[w].distance(P.x[i]);
             const double gap = dist - P.radius[i];
             if (!(gap > 0.0)) continue;
-            const double c = lub.implicitResistance(lub.resistance(gap, P.radius[i]), P.mass[i], dt);   // R* = R_i, m* = m_i
+            const double c = lub.implicitResistanceAt(gap, P.radius[i], P.mass[i], dt);   // R* = R_i, m* = m_i
             if (c > 0.0) pairs_.push_back({i, -1 - static_cast<long>(w), walls[w].normal, dist * walls[w].normal, c});
         }
 }

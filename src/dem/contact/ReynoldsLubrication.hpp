@@ -94,6 +94,12 @@ struct ReynoldsLubrication : LubricationModelBase {
         if (integration == Integration::Automatic) return std::max(c - implicitAbove * meff / dt, 0.0);
         return integration == Integration::Implicit ? c : 0.0;
     }
+    // the implicit part of the film's resistance at gap zeta, R* and m* (0: none), where the
+    // force loop and ImplicitDamping::collectPairs both take it from
+    DEM_ALWAYS_INLINE double implicitResistanceAt(double gap, double Reff, double meff, double dt) const
+    {
+        return implicitResistance(resistance(gap, Reff), meff, dt);
+    }
     DEM_ALWAYS_INLINE double explicitResistance(double c, double meff, double dt) const
     {
         if (integration == Integration::Automatic) return std::min(c, implicitAbove * meff / dt);

@@ -69,7 +69,7 @@ void Foam::immersedBoundary::solvePenalisedPredictor
 {
     // fvMatrix::solve restores its diagonal and does not touch the source,
     // so these copies are all that the solve leaves changed
-    const vectorField source0(UEqn.source());
+    vectorField source0(UEqn.source());
     scalarField diag0(solidCells_.size());
     {
         const scalarField& diag = UEqn.diag();
@@ -94,7 +94,7 @@ void Foam::immersedBoundary::solvePenalisedPredictor
 
     UEqn.solve();
 
-    UEqn.source() = source0;
+    UEqn.source().transfer(source0);   // (the penalised source is not needed)
     scalarField& diag = UEqn.diag();
     forAll(solidCells_, k)
     {
