@@ -6,7 +6,6 @@
 #include "FFTPreconditioner.H"
 #include "fftPoissonMesh.H"
 #include "fvMesh.H"
-#include "surfaceFields.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -58,7 +57,6 @@ Foam::FFTPreconditioner::FFTPreconditioner
     refDiag_(0)
 {
     const lduMatrix& A = sol.matrix();
-    const fvMesh& mesh = fft_.mesh();
 
     if (!A.hasUpper() && !A.hasLower())
     {
@@ -74,18 +72,16 @@ Foam::FFTPreconditioner::FFTPreconditioner
     // constant-coefficient operator gives one c; where the immersed
     // boundary lowers rAU the largest is the fluid's.  CG is invariant to
     // the scale of M, so only the direction ratios (geometry) matter there.
+    // (the faces' directions are the mesh's, found once: this loop runs in
+    // every solve)
     const scalarField& upper = A.upper();
-    const surfaceVectorField& Sf = mesh.Sf();
+    const List<direction>& faceDir = fft_.faceDirections();
+    const scalar geometry[3] =
+        {fft_.faceGeometry(0), fft_.faceGeometry(1), fft_.faceGeometry(2)};
     scalar cMax = -GREAT, cMin = GREAT;
     forAll(upper, facei)
     {
-        const vector& s = Sf[facei];
-        direction dir = 0;
-        for (direction d = 1; d < 3; ++d)
-        {
-            if (mag(s[d]) > mag(s[dir])) dir = d;
-        }
-        const scalar c = upper[facei]/fft_.faceGeometry(dir);
+        const scalar c = upper[facei]/geometry[faceDir[facei]];
         cMax = max(cMax, c);
         cMin = min(cMin, c);
     }

@@ -11,6 +11,7 @@
 #include "wedgePolyPatch.H"
 #include "Switch.H"
 #include "volFields.H"
+#include "surfaceFields.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -500,6 +501,28 @@ Foam::scalar Foam::fftPoissonMesh::faceGeometry(const direction dir) const
     // Face area over centre distance of a face normal to dir
     const direction d1 = (dir + 1) % 3, d2 = (dir + 2) % 3;
     return h_[d1]*h_[d2]/h_[dir];
+}
+
+
+const Foam::List<Foam::direction>& Foam::fftPoissonMesh::faceDirections() const
+{
+    const label nFaces = mesh().nInternalFaces();
+    if (faceDirection_.size() != nFaces)
+    {
+        const surfaceVectorField& Sf = mesh().Sf();
+        faceDirection_.setSize(nFaces);
+        forAll(faceDirection_, facei)
+        {
+            const vector& s = Sf[facei];
+            direction dir = 0;
+            for (direction d = 1; d < 3; ++d)
+            {
+                if (mag(s[d]) > mag(s[dir])) dir = d;
+            }
+            faceDirection_[facei] = dir;
+        }
+    }
+    return faceDirection_;
 }
 
 

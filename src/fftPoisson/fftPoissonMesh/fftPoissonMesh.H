@@ -61,6 +61,10 @@ class fftPoissonMesh
         std::vector<int> recvCounts_, recvOffsets_;
         labelList recvSlabIndex_;                     // received -> slab
 
+        //- The axis each internal face is normal to (the largest component
+        //  of its area vector), made on first use (faceDirections)
+        mutable List<direction> faceDirection_;
+
         mutable std::unique_ptr<fftPoisson::channelPoisson> kernel_;
         mutable std::vector<double> slab_, sendBuf_, recvBuf_;
 
@@ -164,6 +168,10 @@ public:
 
         //- Geometric face coefficient |Sf|/|d| of the faces normal to dir
         scalar faceGeometry(const direction dir) const;
+
+        //- The axis each internal face is normal to (FFTPreconditioner's
+        //  scale reads it in every solve; the mesh does not change)
+        const List<direction>& faceDirections() const;
 
         //- z = pseudo-inverse of the operator with face coefficients a
         //  (per direction) and the diagonal shift (eq. (1)) applied to r

@@ -447,6 +447,8 @@ void Foam::immersedBoundary::update(const UList<ibParticle>& particles)
     // of h (levelSetSolidFraction), so R + 2h plus the largest cell reach
     // bounds the sphere's influence; the others cost a box test, not a
     // level-set calibration and a bucket query each.
+    const vectorField& C = mesh_.C();
+    vectorField& Ut = Utarget_.primitiveFieldRef();  // zero: reset above
     DynamicList<point> images;
     forAll(particles_, p)
     {
@@ -462,16 +464,22 @@ void Foam::immersedBoundary::update(const UList<ibParticle>& particles)
                 coverImage(p, c);
             }
         }
-    }
-
-    // Sum the fractions
-    forAll(particles_, p)
-    {
+        // The sums of the fractions and of setTargetField's fraction-weighted
+        // velocities, while this particle's covers are in cache (one pass
+        // over them instead of two later; the same terms in the same order,
+        // so the same bits as setTargetField)
+        const ibParticle& particle = particles_[p];
+        const List<point>& centres = imageCentres_[p];
         forEachCover
         (
             covers_[p],
-            [&](const cover& cv) { alphaSum_[cv.cell] += cv.alpha; },
-            alphaSum_
+            [&](const cover& cv)
+            {
+                alphaSum_[cv.cell] += cv.alpha;
+                Ut[cv.cell] +=
+                    cv.alpha*particle.rigidVelocity(C[cv.cell], centres[cv.image]);
+            },
+            alphaSum_, C, Ut
         );
     }
     // The solid cells in ascending order, from one pass over the local
@@ -488,8 +496,8 @@ void Foam::immersedBoundary::update(const UList<ibParticle>& particles)
     for (const label celli : solidCells_)
     {
         alphaS_[celli] = min(alphaSum_[celli], scalar(1));
+        Ut[celli] /= alphaSum_[celli];
     }
-    setTargetField();
     geometryCpuTime_ += threadCpuSeconds() - cpuStart;
 
     // Forcing weight for the start-of-step blend, from the diagonal of the
