@@ -15,6 +15,7 @@ add_library(dem STATIC
     ForceLoop.cpp
     Integrator.cpp
     ImplicitDamping.cpp
+    GaussSeidelCG.cpp
     Diagnostics.cpp
     System.cpp
     Checkpoint.cpp

@@ -146,9 +146,11 @@ int ImplicitDamping::pairRow(const ParticleStore& P, const LubricatedPair& p, lo
 }
 
 // The operator's pieces for the current pairs, tau and drag: each pair's row, the diagonal part
-// M/tau + K, and the block-Jacobi preconditioner: per free particle the inverse of its 3 x 3
-// diagonal block M/tau + K + sum c n n^T (the films' directions, which the diagonal alone does
-// not see), 1/diag for the unknowns of rigid groups and of particles in no pair (drag only).
+// M/tau + K, and the preconditioner's. Both have a 3 x 3 block per free particle of the pairs,
+// M/tau + K + sum c n n^T (the films' directions, which the diagonal alone does not see).
+// Block Jacobi: the blocks' inverses and 1/diag for the other unknowns (rigid groups, particles
+// with drag alone). Gauss-Seidel: the split A = D + L + L^T (GaussSeidelCG), with the groups'
+// unknowns in one dense block of D and the diagonal for particles with drag alone.
 void ImplicitDamping::linearise(const ParticleStore& P, double tau, bool drag)
 {
     massDrag_.resize(ndof_);
@@ -162,9 +164,11 @@ void ImplicitDamping::linearise(const ParticleStore& P, double tau, bool drag)
                 if (d >= 0) massDrag_[d] += P.dragKt[i];
             }
         }
+    const bool gaussSeidel = preconditioner_ == ImplicitPreconditioner::GaussSeidel;
     invDiagonal_ = massDrag_;
-    // blocks for the free particles of the pairs (the others' block is diagonal: 1/diag is
-    // exact there, and cheaper); blockOf_ is -1 except for the current blocks
+    // blocks for the free particles of the pairs, in the order of the pairs; blockOf_ is -1
+    // except for the current blocks
+    if (gaussSeidel) split_.reset(ndof_);
     if (blockOf_.size() != P.size()) blockOf_.assign(P.size(), -1);
     for (const std::size_t i : blockBodies_) blockOf_[i] = -1;
     blockBodies_.clear();
@@ -175,11 +179,19 @@ void ImplicitDamping::linearise(const ParticleStore& P, double tau, bool drag)
         blockOf_[i] = static_cast<long>(blockDof_.size());
         blockBodies_.push_back(i);
         blockDof_.push_back(particleDof_[i]);
-        blockInverse_.push_back(massDrag_.segment<3>(particleDof_[i]).asDiagonal());
+        if (gaussSeidel) split_.addBlock(particleDof_[i], massDrag_.segment<3>(particleDof_[i]));
+        else blockInverse_.push_back(massDrag_.segment<3>(particleDof_[i]).asDiagonal());
     };
     for (const LubricatedPair& p : pairs_) {
         addBlock(p.i);
         if (p.j >= 0) addBlock(static_cast<std::size_t>(p.j));
+    }
+    if (gaussSeidel) {
+        for (const long d : groupDof_)
+            if (d >= 0) split_.addGroupUnknown(d, massDrag_[d]);
+        for (const std::size_t i : freeBodies_)   // free particles with drag alone
+            if (blockOf_[i] < 0)
+                for (int a = 0; a < 3; ++a) split_.addPlainUnknown(particleDof_[i] + a, massDrag_[particleDof_[i] + a]);
     }
     rows_.resize(pairs_.size());
     for (std::size_t k = 0; k < pairs_.size(); ++k) {
@@ -189,13 +201,23 @@ void ImplicitDamping::linearise(const ParticleStore& P, double tau, bool drag)
         row.c = p.c;
         // the common cases (a free particle and a free particle, a wall or a fixed body) as
         // contiguous blocks of three (applyOperator)
-        const bool iFree = blockOf_[p.i] >= 0;
-        const bool jFree = p.j >= 0 && blockOf_[static_cast<std::size_t>(p.j)] >= 0;
-        row.blocks = iFree && jFree && row.m == 6 ? 2 : iFree && row.m == 3 ? 1 : 0;
+        const long bi = blockOf_[p.i];
+        const long bj = p.j >= 0 ? blockOf_[static_cast<std::size_t>(p.j)] : -1;
+        row.blocks = bi >= 0 && bj >= 0 && row.m == 6 ? 2 : bi >= 0 && row.m == 3 ? 1 : 0;
+        if (gaussSeidel) {
+            if (row.blocks == 2) split_.addFilm(bi, bj, p.n, p.c);
+            else if (row.blocks == 1) split_.addBlockDiagonal(bi, p.n, p.c);
+            else if (row.m > 0) split_.addGroupRow(bi >= 0 ? bi : bj, row.m, row.col, row.b, row.c);
+            continue;
+        }
         for (int r = 0; r < row.m; ++r) invDiagonal_[row.col[r]] += row.c * row.b[r] * row.b[r];
         const Mat3 cnn = p.c * p.n * p.n.transpose();
-        if (iFree) blockInverse_[static_cast<std::size_t>(blockOf_[p.i])] += cnn;
-        if (jFree) blockInverse_[static_cast<std::size_t>(blockOf_[static_cast<std::size_t>(p.j)])] += cnn;
+        if (bi >= 0) blockInverse_[static_cast<std::size_t>(bi)] += cnn;
+        if (bj >= 0) blockInverse_[static_cast<std::size_t>(bj)] += cnn;
+    }
+    if (gaussSeidel) {
+        split_.finalise();
+        return;
     }
     invDiagonal_ = invDiagonal_.cwiseInverse();
     for (std::size_t b = 0; b < blockDof_.size(); ++b) {
@@ -247,7 +269,7 @@ void ImplicitDamping::applyOperator(const Eigen::VectorXd& x, Eigen::VectorXd& y
 }
 
 // Preconditioned conjugate gradients on (M/tau + C + K) u = rhs from the guess in u_ (Saad
-// 2003, Algorithm 9.1; the preconditioner: precondition), stopped at
+// 2003, Algorithm 9.1; block Jacobi: precondition; Gauss-Seidel: GaussSeidelCG), stopped at
 // |rhs - A u| <= cgTolerance |rhs|.
 void ImplicitDamping::conjugateGradients()
 {
@@ -259,6 +281,14 @@ void ImplicitDamping::conjugateGradients()
         return;
     }
     const double threshold = cgTolerance * cgTolerance * rhsNorm2;
+    if (preconditioner_ == ImplicitPreconditioner::GaussSeidel) {   // GaussSeidelCG.hpp
+        applyOperator(u_, q_);
+        q_ = rhs_ - q_;
+        double r2 = 0.0;
+        iterations_ = split_.solve(u_, q_, threshold, 2 * ndof_ + 100, r2);
+        error_ = std::sqrt(r2 / rhsNorm2);
+        return;
+    }
     applyOperator(u_, q_);
     r_ = rhs_ - q_;
     double r2 = r_.squaredNorm();
@@ -316,8 +346,8 @@ void ImplicitDamping::solveAndStore(ParticleStore& P, std::vector<RigidGroup>& g
     // First guess: the velocities after the half kick (u_) plus the change the previous solve of
     // this advance made to the same bodies. The change is what the films take from the kick,
     // and the kicks of successive half steps are nearly equal. At St = 0.01 (tutorial cell,
-    // 1 Pa s) this and the block preconditioner take 38.5 iterations per solve to 1e-14, where
-    // Jacobi from the kicked velocities took 49.3 to 1e-12 (doc/dem.md "Cost").
+    // 1 Pa s) this and block Jacobi (the default) take 38.5 iterations per solve to 1e-14 (Jacobi
+    // from the kicked velocities took 49.3 to 1e-12), block Gauss-Seidel 18 (doc/dem.md "Cost").
     uKick_ = u_;
     if (change_.size() != P.size()) change_.assign(P.size(), Vec3::Zero());
     if (haveChange_) {

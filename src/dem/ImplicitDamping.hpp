@@ -7,15 +7,17 @@
 // b = n^T (S_i - S_j), c_ij = 6 pi eta_f R*^2/max(zeta, zeta_min) (B17 eq. 9), K the drag
 // coefficients Kt; prescribed velocities (walls, prescribed/fixed group axes, the rotation of
 // freely rotating groups) enter the right-hand side. M/tau + C + K is symmetric positive
-// definite: solved with block-Jacobi-preconditioned conjugate gradients (physics.md
-// "Lubrication stiffness"; Hestenes & Stiefel 1952; 3 x 3 blocks per free particle, Saad 2003,
-// sec. 10.2), matrix-free: the operator is applied pair by pair from each pair's row b (<= 6
-// unknowns), so that nothing is assembled or sorted per sub-step, from the kicked velocities
+// definite: solved with conjugate gradients (physics.md "Lubrication stiffness"; Hestenes &
+// Stiefel 1952) preconditioned by block Jacobi (3 x 3 blocks per free particle, Saad 2003, sec.
+// 10.2) or, as chosen, by block symmetric Gauss-Seidel with Eisenstat's trick (GaussSeidelCG.hpp),
+// matrix-free: the operator and the sweeps go pair by pair from each pair's row b (<= 6
+// unknowns), so that nothing is assembled or factorised per sub-step, from the kicked velocities
 // plus the previous solve's change (doc/dem.md "Cost"). The rotational drag Kr is a
 // per-particle division.
 #pragma once
 
 #include "dem/contact/ContactLaw.hpp"
+#include "dem/GaussSeidelCG.hpp"
 #include "dem/LubricatedPair.hpp"
 #include "dem/Diagnostics.hpp"
 #include "dem/NeighbourList.hpp"
@@ -40,8 +42,13 @@ struct PairRow {
     double c = 0.0;
 };
 
+// The preconditioner of the solve (SystemOptions::implicitPreconditioner; doc/dem.md "Cost")
+enum class ImplicitPreconditioner { BlockJacobi, GaussSeidel };
+
 class ImplicitDamping {
 public:
+    void setPreconditioner(ImplicitPreconditioner p) { preconditioner_ = p; }
+
     // The lubricated pairs at the current positions (neighbour list + walls), each with the part
     // of its resistance that the law integrates implicitly at the DEM step dt
     // (ReynoldsLubrication::implicitResistance, with the force loop's m*: invContactMass as in
@@ -93,12 +100,14 @@ private:
     long ndof_ = 0;
     std::vector<PairRow> rows_;   // one per pair of pairs_, same order
     Eigen::VectorXd massDrag_;    // M/tau + K: the diagonal part of the operator
-    Eigen::VectorXd invDiagonal_; // preconditioner: 1/diag(M/tau + C + K) outside the blocks, 0 in them
+    ImplicitPreconditioner preconditioner_ = ImplicitPreconditioner::BlockJacobi;
+    Eigen::VectorXd invDiagonal_; // block Jacobi: 1/diag(M/tau + C + K) outside the blocks, 0 in them
+    GaussSeidelCG split_;         // Gauss-Seidel: the solver with its split of the operator
     Eigen::VectorXd rhs_, u_;
     Eigen::VectorXd r_, z_, p_, q_;   // conjugate-gradient work vectors
     std::vector<Vec3> force_;   // scratch: implicit force on each particle (torque of rotating groups)
-    std::vector<long> blockDof_;     // block Jacobi: first unknown of each free particle's block
-    std::vector<Mat3> blockInverse_; // and the inverse of its 3 x 3 diagonal block
+    std::vector<long> blockDof_;     // first unknown of each free particle's block
+    std::vector<Mat3> blockInverse_; // block Jacobi: the inverse of its 3 x 3 diagonal block
     std::vector<long> blockOf_;      // per particle: its block, -1 if none
     std::vector<std::size_t> blockBodies_;   // the particles with a block
     std::vector<std::size_t> freeBodies_;    // the free particles with unknowns (assignDofs)

@@ -34,6 +34,7 @@ System::System(const Box& box, const ContactLaw& law, const SystemOptions& optio
                    "must be >= " + std::to_string(minSubstepsPerCollision) +
                        " (sub-steps per collision time; fewer do not resolve a contact)");
     for (int a = 0; a < 3; ++a) requireFinite(std::string("gravity ") + axisName(a), opt_.gravity[a]);
+    damping_.setPreconditioner(opt_.implicitPreconditioner);
 }
 
 std::size_t System::addParticle(const ParticleSpec& p)

@@ -28,6 +28,10 @@ struct SystemOptions {
     bool computeStress = true;        // stress sums every sub-step
     bool genericForceLoop = false;    // pair loop with the diagnostic branches compiled in even when
                                       // nothing is recorded (same results; for cross-checks)
+    // the implicit lubrication/drag solve's preconditioner (ImplicitDamping.hpp): block Jacobi,
+    // or block Gauss-Seidel, half the iterations and about a third less DEM time in a viscous
+    // (stiff-film) packing, the same answer to the solve's tolerance
+    ImplicitPreconditioner implicitPreconditioner = ImplicitPreconditioner::BlockJacobi;
 };
 
 class System {

@@ -312,8 +312,23 @@ static dem::SystemOptions readDemOptions(const dictionary& dict)
     (
         *dd,
         {"substepsPerCollision", "dt", "skin", "referenceSpeed",
-         "overlapTolerance"}
+         "overlapTolerance", "implicitPreconditioner"}
     );
+    // the implicit lubrication/drag solve's preconditioner (doc/dem.md,
+    // "Cost"): gaussSeidel halves the iterations of a viscous packing
+    const word preconditioner =
+        dd->getOrDefault<word>("implicitPreconditioner", "blockJacobi");
+    if (preconditioner == "gaussSeidel")
+    {
+        opt.implicitPreconditioner = dem::ImplicitPreconditioner::GaussSeidel;
+    }
+    else if (preconditioner != "blockJacobi")
+    {
+        FatalIOErrorInFunction(*dd)
+            << "Entry 'implicitPreconditioner' in " << dd->name() << " = "
+            << preconditioner << " is not one of blockJacobi, gaussSeidel"
+            << exit(FatalIOError);
+    }
     opt.substepsPerCollision =
         dd->getOrDefault<label>("substepsPerCollision", opt.substepsPerCollision);
     if (opt.substepsPerCollision < dem::System::minSubstepsPerCollision)

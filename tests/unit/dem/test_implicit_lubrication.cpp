@@ -32,10 +32,13 @@ dem::ContactLawSpec wetLaw(const std::string& integration)
 
 double resistanceCoefficient(double Reff) { return 6.0 * dem::pi * eta * Reff * Reff; }
 
-std::unique_ptr<dem::System> freeSpace(const std::string& integration)
+std::unique_ptr<dem::System> freeSpace(const std::string& integration,
+                                       dem::ImplicitPreconditioner pre = dem::ImplicitPreconditioner::BlockJacobi)
 {
     const dem::Box box(Vec3(-0.02, -0.02, -0.02), Vec3(0.02, 0.02, 0.02), {{false, false, false}});
-    return std::make_unique<dem::System>(box, wetLaw(integration), dem::SystemOptions());
+    dem::SystemOptions o;
+    o.implicitPreconditioner = pre;
+    return std::make_unique<dem::System>(box, wetLaw(integration), o);
 }
 
 dem::ParticleSpec sphere(const Vec3& x, const Vec3& v)
@@ -104,9 +107,10 @@ Approach approach(dem::System& s, double c0, int maxAdvances, Measure gapSpeed, 
 
 // Two free spheres, force F on each towards the other, starting inside the cut-off at the
 // quasi-steady approach speed.
-Approach twoSpheres(const std::string& integration, bool print)
+Approach twoSpheres(const std::string& integration, bool print,
+                    dem::ImplicitPreconditioner pre = dem::ImplicitPreconditioner::BlockJacobi)
 {
-    auto s = freeSpace(integration);
+    auto s = freeSpace(integration, pre);
     const double Reff = 0.5 * R, c0 = resistanceCoefficient(Reff);
     const double gap0 = 0.99 * cutoff, v0 = F * gap0 / c0;
     s->addParticle(sphere(Vec3(-(R + 0.5 * gap0), 0, 0), Vec3(0.5 * v0, 0, 0)));
@@ -123,6 +127,19 @@ Approach twoSpheres(const std::string& integration, bool print)
     }, print);
 }
 
+// The two spheres' approach: at the Reynolds speed within 2 % above and below zeta_min, the
+// gap falling and the kinetic energy never growing, all the way to contact
+void expectReynoldsApproach(const Approach& a)
+{
+    EXPECT_TRUE(a.finite);
+    EXPECT_GT(a.samples, 400);
+    EXPECT_GT(a.samplesBelow, 50);
+    EXPECT_LT(a.worstAbove, 0.02);
+    EXPECT_LT(a.worstBelow, 0.02);
+    EXPECT_TRUE(a.monotonic);
+    EXPECT_FALSE(a.energyGrew);
+}
+
 } // namespace
 
 TEST(ImplicitLubrication, TwoSpheresApproachAtTheReynoldsSpeed)
@@ -134,13 +151,7 @@ TEST(ImplicitLubrication, TwoSpheresApproachAtTheReynoldsSpeed)
                 "max speed error %.2e (zeta >= zeta_min), %.2e (below)\n",
                 stiffness, a.samples, a.samplesBelow, a.worstAbove, a.worstBelow);
     EXPECT_GT(stiffness, 2.0);   // the set-up is beyond the explicit stability limit
-    EXPECT_TRUE(a.finite);
-    EXPECT_GT(a.samples, 400);
-    EXPECT_GT(a.samplesBelow, 50);
-    EXPECT_LT(a.worstAbove, 0.02);
-    EXPECT_LT(a.worstBelow, 0.02);
-    EXPECT_TRUE(a.monotonic);
-    EXPECT_FALSE(a.energyGrew);
+    expectReynoldsApproach(a);
 }
 
 TEST(ImplicitLubrication, AutomaticSwitchesPairsToImplicitWhereStiff)
@@ -244,12 +255,14 @@ TEST(ImplicitLubrication, SphereApproachesMovingWall)
     EXPECT_EQ(P.v[0].x(), Vw.x());   // no tangential lubrication: the x velocity is untouched
 }
 
-TEST(ImplicitLubrication, SpheresUnderFreeRigidPlate)
+namespace {
+
+void spheresUnderFreeRigidPlate(dem::ImplicitPreconditioner pre)
 {
     // a plate of 3 spheres (free in y, x prescribed 0, z fixed) loaded with -2F; two free spheres
     // below members 0 and 2 pushed up with F: each film carries F, c (v_s - U).y = F. The plate's
     // free axis is one unknown with the group mass, coupling both films.
-    auto s = freeSpace("implicit");
+    auto s = freeSpace("implicit", pre);
     const double c0 = resistanceCoefficient(0.5 * R), gap0 = 0.99 * cutoff, v0 = F * gap0 / c0;
     dem::RigidGroupSpec g;
     for (int k = 0; k < 3; ++k) g.members.push_back(s->addParticle(sphere(Vec3(3 * d * k, 0, 0), Vec3::Zero())));
@@ -284,6 +297,13 @@ TEST(ImplicitLubrication, SpheresUnderFreeRigidPlate)
     EXPECT_LT(worstLub, 0.02);   // the recorded film forces balance the load
 }
 
+} // namespace
+
+TEST(ImplicitLubrication, SpheresUnderFreeRigidPlate)
+{
+    spheresUnderFreeRigidPlate(dem::ImplicitPreconditioner::BlockJacobi);
+}
+
 TEST(ImplicitLubrication, DiagnosticsHoldTheAppliedForce)
 {
     // a pair across a periodic boundary: contact record, stress sum and P.fLub hold
@@ -314,4 +334,76 @@ TEST(ImplicitLubrication, DiagnosticsHoldTheAppliedForce)
     const Vec3 p = P.mass[0] * P.v[0] + P.mass[1] * P.v[1];
     EXPECT_LT((p - P.mass[0] * Vec3(0, 0.002, 0)).norm(), 1e-11 * P.mass[0] * 0.01);
     EXPECT_GT(s.implicitDamping().lastIterations(), 0);
+}
+
+// The Gauss-Seidel preconditioner (GaussSeidelCG) solves the same systems: the Reynolds approach
+// of two spheres, the spheres under a free plate (the rigid group's unknown in the dense block,
+// its films as group rows), and a dense periodic lattice at 1 Pa s whose films percolate, with
+// one isolated sphere under drag alone (a plain unknown). In the lattice both preconditioners
+// meet the same tolerance (1e-14), so the velocities agree to round-off, and Gauss-Seidel
+// needs fewer iterations.
+TEST(ImplicitLubrication, GaussSeidelTwoSpheresApproachAtTheReynoldsSpeed)
+{
+    expectReynoldsApproach(twoSpheres("implicit", false, dem::ImplicitPreconditioner::GaussSeidel));
+}
+
+TEST(ImplicitLubrication, GaussSeidelSpheresUnderFreeRigidPlate)
+{
+    spheresUnderFreeRigidPlate(dem::ImplicitPreconditioner::GaussSeidel);
+}
+
+namespace {
+
+struct LatticeRun {
+    std::vector<Vec3> v;
+    long iterations = 0, solves = 0;
+};
+
+LatticeRun denseLattice(dem::ImplicitPreconditioner pre)
+{
+    const double a = 1.05 * d;   // spacing: gap 0.1 R < cutoff, every neighbour in a film
+    const int n = 4;
+    const dem::Box box(Vec3::Zero(), Vec3(n * a, n * a, n * a + 6 * d), {{true, true, true}});
+    dem::SystemOptions o;
+    o.implicitPreconditioner = pre;
+    dem::System s(box, wetLaw("implicit"), o);
+    unsigned seed = 12345u;
+    auto uniform = [&seed]() {   // deterministic, in [-1, 1)
+        seed = seed * 1664525u + 1013904223u;
+        return 2.0 * (seed >> 8) / 16777216.0 - 1.0;
+    };
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+            for (int k = 0; k < n; ++k)
+                s.addParticle(sphere(Vec3((i + 0.5) * a, (j + 0.5) * a, (k + 0.5) * a),
+                                     0.01 * Vec3(uniform(), uniform(), uniform())));
+    const std::size_t lone = s.addParticle(sphere(Vec3(0.5 * a, 0.5 * a, n * a + 3 * d), Vec3(0.01, 0, 0)));
+    s.setExternalDrag(lone, 1e-4, 0.0);
+    LatticeRun r;
+    for (int k = 0; k < 3; ++k) {
+        s.advance(dtFluid);
+        r.iterations += s.implicitDamping().lastIterations();
+        ++r.solves;
+    }
+    r.v = s.particles().v;
+    return r;
+}
+
+} // namespace
+
+TEST(ImplicitLubrication, GaussSeidelDenseLatticeSameSolveFewerIterations)
+{
+    const LatticeRun jacobi = denseLattice(dem::ImplicitPreconditioner::BlockJacobi);
+    const LatticeRun gs = denseLattice(dem::ImplicitPreconditioner::GaussSeidel);
+    ASSERT_EQ(jacobi.v.size(), gs.v.size());
+    double vmax = 0, dv = 0;
+    for (std::size_t i = 0; i < gs.v.size(); ++i) {
+        vmax = std::max(vmax, jacobi.v[i].norm());
+        dv = std::max(dv, (jacobi.v[i] - gs.v[i]).norm());
+    }
+    std::printf("[ gauss-seidel ] lattice: max |dv|/max |v| = %.2e, iterations of the last solves %ld (Jacobi) "
+                "against %ld\n", dv / vmax, jacobi.iterations, gs.iterations);
+    EXPECT_LT(dv, 1e-10 * vmax);
+    EXPECT_GT(vmax, 1e-4);   // the lattice moved (the films did not freeze it)
+    EXPECT_LT(gs.iterations, jacobi.iterations);
 }

@@ -248,6 +248,9 @@ def make_case(case, eta_ratio, st, k_phi, mu_f, strain, variant=None):
     foam_set(case, "contactLaw/damping/uCrit", f"{u_crit:.6g}", "constant/suspensionProperties")
     foam_set(case, "shearCell/gammaDot", gamma_dot, "constant/suspensionProperties")
     foam_set(case, "contactLaw/tangential/mu", mu_f, "constant/suspensionProperties")
+    # the lubrication solve of a viscous packing: block Gauss-Seidel takes half the iterations
+    # of block Jacobi (about a third less DEM time at eta_f = 1000 x water; the same at St 10)
+    foam_set(case, "dem/implicitPreconditioner", "gaussSeidel", "constant/suspensionProperties")
     foam_set(case, "deltaT", f"{dt:.6g}", "system/controlDict")
     foam_set(case, "PIMPLE/nCorrectors", pressure_correctors(eta, dt, cells_per_d), "system/fvSolution")
     foam_set(case, "endTime", f"{steps * dt:.8g}", "system/controlDict")
