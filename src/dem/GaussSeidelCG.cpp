@@ -53,7 +53,7 @@ void GaussSeidelCG::addGroupUnknown(long dof, double massDrag)
 {
     groupIndex_[static_cast<std::size_t>(dof)] = static_cast<long>(groupDofs_.size());
     groupDofs_.push_back(dof);
-    // the dense block grows with the unknowns; its entries are set in finalise's order
+    // the dense block of the groups grows by a row and a column; addGroupRow adds the films
     groupMatrix_.conservativeResize(static_cast<long>(groupDofs_.size()), static_cast<long>(groupDofs_.size()));
     const long k = static_cast<long>(groupDofs_.size()) - 1;
     groupMatrix_.row(k).setZero();
