@@ -151,6 +151,26 @@ void GaussSeidelCG::finalise()
     gt_.resize(ng);
 }
 
+// y_g = G x_g over the groups' unknowns (G: the dense block or its inverse)
+void GaussSeidelCG::setGroupProduct(const Eigen::MatrixXd& G, const double* x, double* y)
+{
+    const long ng = static_cast<long>(groupDofs_.size());
+    for (long k = 0; k < ng; ++k) gv_[k] = x[groupDofs_[static_cast<std::size_t>(k)]];
+    gt_.noalias() = G * gv_;
+    for (long k = 0; k < ng; ++k) y[groupDofs_[static_cast<std::size_t>(k)]] = gt_[k];
+}
+
+// y_g += L_gb x_b: the groups' couplings to the blocks (the group rows' block parts)
+void GaussSeidelCG::addGroupCoupling(const double* x, double* y) const
+{
+    for (const GroupRow& g : groupRows_) {
+        if (g.block < 0) continue;
+        const double* const xb = x + g.blockDof;
+        const double s = g.c * (g.bb[0] * xb[0] + g.bb[1] * xb[1] + g.bb[2] * xb[2]);
+        for (int k = 0; k < g.ng; ++k) y[groupDofs_[static_cast<std::size_t>(g.g[k])]] += s * g.bg[k];
+    }
+}
+
 // (D + L) w = v - D t (t null: v): the blocks in order, the plain unknowns, then the groups
 void GaussSeidelCG::forwardSolve(const Eigen::VectorXd& v, const Eigen::VectorXd* t, Eigen::VectorXd& w)
 {
@@ -179,21 +199,14 @@ void GaussSeidelCG::forwardSolve(const Eigen::VectorXd& v, const Eigen::VectorXd
         const long d = plainDofs_[k];
         W[d] = plainInverse_[k] * V[d] - (T ? T[d] : 0.0);
     }
-    const long ng = static_cast<long>(groupDofs_.size());
-    if (ng == 0) return;
-    for (long k = 0; k < ng; ++k) gv_[k] = V[groupDofs_[static_cast<std::size_t>(k)]];
-    if (T) {
-        for (long k = 0; k < ng; ++k) gt_[k] = T[groupDofs_[static_cast<std::size_t>(k)]];
-        gv_.noalias() -= groupMatrix_ * gt_;
-    }
-    for (const GroupRow& g : groupRows_) {
-        if (g.block < 0) continue;
-        const double* const wb = W + g.blockDof;
-        const double s = g.c * (g.bb[0] * wb[0] + g.bb[1] * wb[1] + g.bb[2] * wb[2]);
-        for (int k = 0; k < g.ng; ++k) gv_[g.g[k]] -= s * g.bg[k];
-    }
-    gt_.noalias() = groupInverse_ * gv_;
-    for (long k = 0; k < ng; ++k) W[groupDofs_[static_cast<std::size_t>(k)]] = gt_[k];
+    if (groupDofs_.empty()) return;
+    // w_g = G^-1 (v_g - G t_g - L_gb w_b): G t_g + L_gb w_b gathered in w_g first
+    if (T) setGroupProduct(groupMatrix_, T, W);
+    else
+        for (const long d : groupDofs_) W[d] = 0.0;
+    addGroupCoupling(W, W);
+    for (const long d : groupDofs_) W[d] = V[d] - W[d];
+    setGroupProduct(groupInverse_, W, W);
 }
 
 // (D + L^T) t = v: the groups, the plain unknowns, then the blocks in reverse order
@@ -202,12 +215,7 @@ void GaussSeidelCG::backwardSolve(const Eigen::VectorXd& v, Eigen::VectorXd& t)
     t.resize(ndof_);
     const double* const V = v.data();
     double* const T = t.data();
-    const long ng = static_cast<long>(groupDofs_.size());
-    if (ng > 0) {
-        for (long k = 0; k < ng; ++k) gv_[k] = V[groupDofs_[static_cast<std::size_t>(k)]];
-        gt_.noalias() = groupInverse_ * gv_;
-        for (long k = 0; k < ng; ++k) T[groupDofs_[static_cast<std::size_t>(k)]] = gt_[k];
-    }
+    if (!groupDofs_.empty()) setGroupProduct(groupInverse_, V, T);
     for (std::size_t k = 0; k < plainDofs_.size(); ++k) T[plainDofs_[k]] = plainInverse_[k] * V[plainDofs_[k]];
     for (std::size_t b = blockDof_.size(); b-- > 0;) {
         const long d = blockDof_[b];
@@ -240,11 +248,7 @@ void GaussSeidelCG::applyDiagonal(const Eigen::VectorXd& x, Eigen::VectorXd& y)
         multiply(blockMatrix_[b], X[d], X[d + 1], X[d + 2], Y + d);
     }
     for (std::size_t k = 0; k < plainDofs_.size(); ++k) Y[plainDofs_[k]] = X[plainDofs_[k]] / plainInverse_[k];
-    const long ng = static_cast<long>(groupDofs_.size());
-    if (ng == 0) return;
-    for (long k = 0; k < ng; ++k) gv_[k] = X[groupDofs_[static_cast<std::size_t>(k)]];
-    gt_.noalias() = groupMatrix_ * gv_;
-    for (long k = 0; k < ng; ++k) Y[groupDofs_[static_cast<std::size_t>(k)]] = gt_[k];
+    if (!groupDofs_.empty()) setGroupProduct(groupMatrix_, X, Y);
 }
 
 // y += L x
@@ -263,12 +267,7 @@ void GaussSeidelCG::addLower(const Eigen::VectorXd& x, Eigen::VectorXd& y) const
         Y[d + 1] -= a1;
         Y[d + 2] -= a2;
     }
-    for (const GroupRow& g : groupRows_) {
-        if (g.block < 0) continue;
-        const double* const xb = X + g.blockDof;
-        const double s = g.c * (g.bb[0] * xb[0] + g.bb[1] * xb[1] + g.bb[2] * xb[2]);
-        for (int k = 0; k < g.ng; ++k) Y[groupDofs_[static_cast<std::size_t>(g.g[k])]] += s * g.bg[k];
-    }
+    addGroupCoupling(X, Y);
 }
 
 // Saad 2003, Algorithm 9.1 on (D + L)^-1 A (D + L^T)^-1 with the preconditioner D; u advances by

@@ -69,6 +69,8 @@ private:
     void forwardSolve(const Eigen::VectorXd& v, const Eigen::VectorXd* t, Eigen::VectorXd& w);
     void backwardSolve(const Eigen::VectorXd& v, Eigen::VectorXd& t);
     void applyDiagonal(const Eigen::VectorXd& x, Eigen::VectorXd& y);
+    void setGroupProduct(const Eigen::MatrixXd& G, const double* x, double* y);
+    void addGroupCoupling(const double* x, double* y) const;
     void addLower(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
 
     long ndof_ = 0;

@@ -165,7 +165,7 @@ void ImplicitDamping::linearise(const ParticleStore& P, double tau, bool drag)
             }
         }
     const bool gaussSeidel = preconditioner_ == ImplicitPreconditioner::GaussSeidel;
-    invDiagonal_ = massDrag_;
+    if (!gaussSeidel) invDiagonal_ = massDrag_;
     // blocks for the free particles of the pairs, in the order of the pairs; blockOf_ is -1
     // except for the current blocks
     if (gaussSeidel) split_.reset(ndof_);
@@ -281,18 +281,15 @@ void ImplicitDamping::conjugateGradients()
         return;
     }
     const double threshold = cgTolerance * cgTolerance * rhsNorm2;
-    if (preconditioner_ == ImplicitPreconditioner::GaussSeidel) {   // GaussSeidelCG.hpp
-        applyOperator(u_, q_);
-        q_ = rhs_ - q_;
-        double r2 = 0.0;
-        iterations_ = split_.solve(u_, q_, threshold, 2 * ndof_ + 100, r2);
-        error_ = std::sqrt(r2 / rhsNorm2);
-        return;
-    }
     applyOperator(u_, q_);
     r_ = rhs_ - q_;
     double r2 = r_.squaredNorm();
     const long maxIterations = 2 * ndof_ + 100;
+    if (preconditioner_ == ImplicitPreconditioner::GaussSeidel) {   // GaussSeidelCG.hpp
+        iterations_ = split_.solve(u_, r_, threshold, maxIterations, r2);
+        error_ = std::sqrt(r2 / rhsNorm2);
+        return;
+    }
     if (r2 > threshold) {
         precondition(r_, z_);
         p_ = z_;

@@ -476,8 +476,7 @@ void Foam::immersedBoundary::update(const UList<ibParticle>& particles)
             [&](const cover& cv)
             {
                 alphaSum_[cv.cell] += cv.alpha;
-                Ut[cv.cell] +=
-                    cv.alpha*particle.rigidVelocity(C[cv.cell], centres[cv.image]);
+                Ut[cv.cell] += coverTarget(particle, centres, C, cv);
             },
             alphaSum_, C, Ut
         );
@@ -531,8 +530,7 @@ void Foam::immersedBoundary::setTargetField()
             covers_[p],
             [&](const cover& cv)
             {
-                Ut[cv.cell] +=
-                    cv.alpha*particle.rigidVelocity(C[cv.cell], images[cv.image]);
+                Ut[cv.cell] += coverTarget(particle, images, C, cv);
             },
             C, Ut
         );

@@ -407,6 +407,21 @@ private:
         //- Rigid-body target velocity of the covered cells from particles_
         void setTargetField();
 
+        //- A cover's term of the target's sum: its fraction times the
+        //  particle's rigid-body velocity at the cell centre C
+        vector coverTarget
+        (
+            const ibParticle& particle,
+            const List<point>& imageCentres,
+            const vectorField& C,
+            const cover& cv
+        ) const
+        {
+            return
+                cv.alpha
+               *particle.rigidVelocity(C[cv.cell], imageCentres[cv.image]);
+        }
+
         //- Fluid momentum and its moment inside each particle (per unit
         //  density), summed over all ranks: sum alpha u V, sum alpha r x u V
         void innerMomenta
