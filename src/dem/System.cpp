@@ -374,13 +374,17 @@ void System::substep(double h, bool first, bool last)
     diag_.endSubstep();
 }
 
-void System::advance(double dtFluid)
+long System::substepsFor(double dtFluid)
 {
     if (!(dtFluid > 0.0) || !std::isfinite(dtFluid)) inputError("dtFluid", dtFluid, "must be > 0");
     if (!initialised_) initialise();
-    const double r = dtFluid / dt_;
-    long n = static_cast<long>(std::ceil(r * (1.0 - 1e-12)));
-    if (n < 1) n = 1;
+    const long n = static_cast<long>(std::ceil(dtFluid / dt_ * (1.0 - 1e-12)));
+    return n < 1 ? 1 : n;
+}
+
+void System::advance(double dtFluid)
+{
+    const long n = substepsFor(dtFluid);
     const double h = dtFluid / static_cast<double>(n);
     // drag coefficients set back to zero switch the implicit drag off again
     if (dragActive_) {

@@ -72,8 +72,11 @@ public:
     void setGroupLoad(std::size_t g, const Vec3& load);
     void setWallVelocity(std::size_t w, const Vec3& V);
 
-    // Advances by dtFluid in ceil(dtFluid/dtDEM) equal sub-steps.
+    // Advances by dtFluid in substepsFor(dtFluid) equal sub-steps.
     void advance(double dtFluid);
+    // Sub-steps advance(dtFluid) takes: ceil(dtFluid/dtDEM), at least 1 (initialises the
+    // system first, which sets dtDEM).
+    long substepsFor(double dtFluid);
 
     // ---- state
     const ParticleStore& particles() const { return P_; }

@@ -74,6 +74,7 @@ int main(int argc, char *argv[])
 
     #include "CourantNo.H"
     #include "setInitialDeltaT.H"
+    #include "createStartUpSubSteps.H"
 
     // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -91,6 +92,7 @@ int main(int argc, char *argv[])
         #include "readTimeControls.H"
         #include "CourantNo.H"
         #include "setDeltaT.H"
+        #include "setStartUpDeltaT.H"
 
         ++runTime;
 

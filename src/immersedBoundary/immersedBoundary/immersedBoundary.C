@@ -83,7 +83,14 @@ Foam::immersedBoundary::immersedBoundary
     betaMax_(1e6),
     nu_(nu),
     penaltyNumber_(dict.getOrDefault<scalar>("interfacePenalty", 20)),
-    coupling_(readCoupling(dict)),
+    coupling_
+    (
+        readChoice(dict, "coupling", {"automatic", "semiImplicit", "explicit"})
+    ),
+    couplingRelaxation_
+    (
+        readChoice(dict, "couplingRelaxation", {"exponential", "backwardEuler"})
+    ),
     couplingIterations_(dict.getOrDefault<label>("couplingIterations", 1)),
     couplingTolerance_(dict.getOrDefault<scalar>("couplingTolerance", 0.01)),
     alphaForcing_(mesh.nCells(), 0),
@@ -111,8 +118,8 @@ Foam::immersedBoundary::immersedBoundary
     (
         dict,
         {
-            "interfacePenalty", "coupling", "couplingIterations",
-            "couplingTolerance", "cellSearch"
+            "interfacePenalty", "coupling", "couplingRelaxation",
+            "couplingIterations", "couplingTolerance", "cellSearch"
         }
     );
     if (couplingIterations_ < 1 || couplingIterations_ > 100)
@@ -210,21 +217,27 @@ namespace
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::word Foam::immersedBoundary::readCoupling(const dictionary& dict)
+Foam::word Foam::immersedBoundary::readChoice
+(
+    const dictionary& dict,
+    const word& keyword,
+    const wordList& choices
+)
 {
-    const word coupling(dict.getOrDefault<word>("coupling", "automatic"));
-    if
-    (
-        coupling != "automatic" && coupling != "semiImplicit"
-     && coupling != "explicit"
-    )
+    const word choice(dict.getOrDefault<word>(keyword, choices[0]));
+    if (!choices.found(choice))
     {
+        string allowed;
+        for (const word& w : choices)
+        {
+            allowed += (allowed.empty() ? "" : " ") + w;
+        }
         FatalIOErrorInFunction(dict)
-            << "Entry 'coupling' in " << dict.name() << " = " << coupling
-            << "; allowed: (automatic semiImplicit explicit)"
+            << "Entry '" << keyword << "' in " << dict.name() << " = "
+            << choice << "; allowed: (" << allowed.c_str() << ")"
             << exit(FatalIOError);
     }
-    return coupling;
+    return choice;
 }
 
 

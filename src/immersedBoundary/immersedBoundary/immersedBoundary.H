@@ -241,6 +241,15 @@ private:
         //  response time, particleSuspension::advance)
         word coupling_;
 
+        //- Semi-implicit coupling: how the load held over the step relaxes
+        //  the particle (semiImplicitCoupling): 'exponential' (the default:
+        //  the DEM sub-steps' drag, the fluid forced with the step-mean
+        //  velocity) or 'backwardEuler' (the drag scaled so that the step
+        //  relaxes as one backward-Euler step, the fluid forced with the
+        //  end-of-step velocity: the monolithic implicit step of fluid and
+        //  particle)
+        word couplingRelaxation_;
+
         //- Semi-implicit coupling: largest number of fluid passes per step
         //  (coupling iterations) and the tolerance on the momentum the
         //  fluid and the particle disagree on, relative to the largest
@@ -248,8 +257,14 @@ private:
         label couplingIterations_;
         scalar couplingTolerance_;
 
-        //- The 'coupling' entry of the options
-        static word readCoupling(const dictionary& dict);
+        //- The entry 'keyword' of the options, one of 'choices' (default:
+        //  the first), or a FatalIOError naming the allowed ones
+        static word readChoice
+        (
+            const dictionary& dict,
+            const word& keyword,
+            const wordList& choices
+        );
 
         //- Brinkman ratio beta/A of a partly solid cell for the matrix
         //  diagonal A
@@ -557,6 +572,13 @@ public:
         const word& coupling() const
         {
             return coupling_;
+        }
+
+        //- Semi-implicit relaxation over the step (exponential |
+        //  backwardEuler)
+        const word& couplingRelaxation() const
+        {
+            return couplingRelaxation_;
         }
 
         //- Whether the loads of this step are linearised in the particle

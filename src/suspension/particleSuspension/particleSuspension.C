@@ -159,7 +159,11 @@ bool Foam::particleSuspension::advance
     {
         // Each pass advances a copy; the accepted one becomes the state
         auto trial = std::make_unique<dem::System>(*dem_);
-        coupling_.applyLoads(loads, *trial);
+        coupling_.applyLoads
+        (
+            loads, *trial, dt,
+            ib_.couplingRelaxation() == "backwardEuler"
+        );
         trial->advance(dt);
         if
         (

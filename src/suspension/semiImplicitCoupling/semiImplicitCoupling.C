@@ -6,6 +6,8 @@
 
 #include "dem/System.hpp"
 
+#include <cmath>
+
 // * * * * * * * * * * * * * * * * Local helpers * * * * * * * * * * * * * * //
 
 namespace
@@ -123,14 +125,39 @@ Foam::vector Foam::semiImplicitCoupling::groupLoad
 }
 
 
+Foam::scalar Foam::semiImplicitCoupling::backwardEulerScale
+(
+    const scalar kappa,
+    const label nHalves
+)
+{
+    // The drag acts by backward Euler over each of the nHalves half
+    // sub-steps, so a constant load relaxes the particle over the step by
+    // (1 + s kappa/nHalves)^-nHalves; one backward-Euler step of the whole
+    // step relaxes it by 1/(1 + kappa). Equal for
+    //     s = (nHalves/kappa) [(1 + kappa)^(1/nHalves) - 1]
+    // (doc/immersedBoundary.md, "Relaxation over the step"); s -> 1 for
+    // kappa -> 0, computed with log1p/expm1 for small kappa/nHalves
+    if (!(kappa > 0) || nHalves < 1)
+    {
+        return 1;
+    }
+    return nHalves/kappa*std::expm1(std::log1p(kappa)/nHalves);
+}
+
+
 void Foam::semiImplicitCoupling::applyLoads
 (
     const UList<immersedBoundary::load>& loads,
-    dem::System& trial
+    dem::System& trial,
+    const scalar dt,
+    const bool backwardEuler
 )
 {
     ++pass_;
     const dem::ParticleStore& P = trial.particles();
+    // half sub-steps of the step, over which the DEM's drag acts
+    const label nHalves = backwardEuler ? 2*trial.substepsFor(dt) : 0;
 
     // Smallest change of target that gives a secant: well above the
     // round-off of the loads
@@ -201,8 +228,23 @@ void Foam::semiImplicitCoupling::applyLoads
         // drag acts about the velocity at the start of advance()
         const vector F = L.force + Kt_[i]*(targetU_[i] - U0_[i]);
         const vector T = L.torque + Kr_[i]*(targetW_[i] - w0_[i]);
-        trial.setExternalForce(i, toVec3(F), toVec3(T));
-        trial.setExternalDrag(i, Kt_[i], Kr_[i]);
+
+        // backwardEuler: load and drag scaled alike (the same velocity
+        // U^n + F/K relaxed to), so that the step relaxes the particle as
+        // one backward-Euler step; the momentum applied is then
+        // dt [F_t - K (U^{n+1} - U_t)], and converged() finds U^{n+1} with
+        // the same formula that gives Ubar in the exponential relaxation.
+        // A group's members relax with the group's mass and slope
+        scalar st = 1, sr = 1;
+        if (backwardEuler)
+        {
+            const scalar m = g >= 0 ? groups[g].mass : P.mass[i];
+            const scalar K = g >= 0 ? groupK_[g] : Kt_[i];
+            st = backwardEulerScale(K*dt/m, nHalves);
+            sr = backwardEulerScale(Kr_[i]*dt*P.invInertia[i], nHalves);
+        }
+        trial.setExternalForce(i, toVec3(st*F), toVec3(sr*T));
+        trial.setExternalDrag(i, st*Kt_[i], sr*Kr_[i]);
     }
 }
 

@@ -28,6 +28,11 @@ Description
     which for a fluid step linear in the target (Stokes flow) is the
     exact slope along the change: the iterations then converge in about
     three passes in a transient and in one where the flow changes slowly.
+    With couplingRelaxation backwardEuler the held load and its drag are
+    scaled so that the step relaxes a particle as one backward-Euler step;
+    the same formula then gives the end-of-step velocity instead of Ubar,
+    and the iterations converge to the monolithic backward-Euler step of
+    fluid and particle (backwardEulerScale).
     Rigid groups (plates) keep their prescribed velocity as target; their
     free axes (the top plate's y) are iterated with the group's load and a
     slope shared by its members.
@@ -104,6 +109,15 @@ class semiImplicitCoupling
             const scalar maxRatio = 10
         );
 
+        //- Factor on the held load and drag that makes nHalves backward-
+        //  Euler half sub-steps relax a particle as one backward-Euler step
+        //  of kappa = K dt/m
+        static scalar backwardEulerScale
+        (
+            const scalar kappa,
+            const label nHalves
+        );
+
         //- Sum of the members' loads along the group's free axes
         vector groupLoad
         (
@@ -143,11 +157,15 @@ public:
 
         //- Set the pass's loads on a copy of the DEM state: the load
         //  F(U) = F_t - K (U - U_t) as libdem's held force plus implicit
-        //  drag about the start-of-step velocity
+        //  drag about the start-of-step velocity; with backwardEuler both
+        //  scaled so that the step of length dt relaxes the particle as one
+        //  backward-Euler step (backwardEulerScale)
         void applyLoads
         (
             const UList<immersedBoundary::load>& loads,
-            dem::System& trial
+            dem::System& trial,
+            const scalar dt,
+            const bool backwardEuler
         );
 
         //- After the trial advance: true when fluid and particles agree

@@ -46,15 +46,17 @@ add_test(NAME validation.zickHomsy.viscousNumber1000
 add_test(NAME validation.shearRotation.largeStep
          COMMAND ${run} ${work}/shearRotationLargeStep shearRotation -strain 1 -Re 0.01 -responseTimes 20)
 
-# A sphere decaying in fluid at rest (rho_p/rho_f = 1, d/h = 6) at deltaT =
-# 10 translational response times with coupling iterations: within 3 % of
-# u0 of the explicit small-step run at every large step, and the box's
-# momentum balance at the end. Not asserted (doc/immersedBoundary.md): the
-# decay is not monotone (the first step ends at ~0, the sphere is then
-# dragged back to the co-moving fluid's 0.01 u0)
+# A sphere decaying in fluid at rest (d/h = 6), rho_p/rho_f = 1 and 8, at
+# deltaT = 10 translational response times (issue 9 item 2): the semi-
+# implicit coupling with couplingRelaxation backwardEuler and coupling
+# iterations, the first step in 10 start-up sub-steps (startUpSubSteps).
+# Within 3 % of u0 of the explicit small-step run at every large step, the
+# decay monotone at every step written (sub-steps included), and the box's
+# momentum balance at the end (doc/immersedBoundary.md)
 add_test(NAME validation.sphereDecay
-         COMMAND ${run} ${work}/sphereDecay sphereDecay -cells 24 -duration 40
-                 -require accuracy,momentum)
+         COMMAND ${run} ${work}/sphereDecay sphereDecay -cells 24 -duration 40)
+add_test(NAME validation.sphereDecay.densityRatio8
+         COMMAND ${run} ${work}/sphereDecay8 sphereDecay -cells 24 -duration 40 -densityRatio 8)
 
 # A steel sphere rebounding on a wall in silicone oil, Gondret, Lance & Petit
 # 2002, St = 27, at D/h = 8 (the tutorial's default is 10): first rebound peak
@@ -71,7 +73,8 @@ add_test(NAME validation.wetCollision.setupB
 set_tests_properties(validation.densityRatioOne validation.shearRotation
     validation.zickHomsy validation.tenCate validation.zickHomsy.viscousNumber100
     validation.zickHomsy.viscousNumber1000 validation.shearRotation.largeStep
-    validation.sphereDecay validation.wetCollision validation.wetCollision.setupB
+    validation.sphereDecay validation.sphereDecay.densityRatio8
+    validation.wetCollision validation.wetCollision.setupB
     PROPERTIES TIMEOUT 600)
 set_tests_properties(validation.parallelPeriodic validation.parallelPeriodic.xzSplit
     PROPERTIES TIMEOUT 600 PROCESSORS 2)

@@ -1,9 +1,11 @@
 #!/usr/bin/python3
 """Sphere decaying in fluid at rest -> validation.json, decay.png (see Allrun).
 
-usage: evaluate.py densityRatio tauP [required]
+usage: evaluate.py densityRatio tauP largeStep [required]
 required: comma-separated checks that set the exit code (accuracy, monotone,
 momentum; default all); the others are still written, with their pass flag.
+The accuracy is checked at the large step's times (multiples of largeStep),
+the decay at every step written, the start-up sub-steps included.
 """
 import math
 import os
@@ -14,8 +16,8 @@ import numpy as np  # noqa: E402
 from foamFields import read_series  # noqa: E402
 import validation  # noqa: E402
 
-ratio, tauP = float(sys.argv[1]), float(sys.argv[2])
-required = sys.argv[3].split(",") if len(sys.argv) > 3 else ["accuracy", "monotone", "momentum"]
+ratio, tauP, dtL = float(sys.argv[1]), float(sys.argv[2]), float(sys.argv[3])
+required = sys.argv[4].split(",") if len(sys.argv) > 4 else ["accuracy", "monotone", "momentum"]
 u0, d, L = 1e-4, 0.01, 0.04
 
 
@@ -26,22 +28,25 @@ def series(case):
 
 tR, uR = series("reference")
 tL, uL = series("largeStep")
-# the reference at the large step's times (linear between its small steps)
+# the reference at the large step's times (linear between its small steps);
+# the start-up sub-steps of the first step (startUpSubSteps) fall between
+onStep = np.abs(tL / dtL - np.round(tL / dtL)) < 1e-6
 uRatL = np.interp(tL, tR, uR)
-err = np.abs(uL - uRatL)
+err = np.where(onStep, np.abs(uL - uRatL), 0.0)
 # momentum of the periodic box: sphere and fluid end at m_p u0/(m_p + m_f)
 Vp = math.pi * d**3 / 6
 uEnd = ratio * Vp / (ratio * Vp + (L**3 - Vp))
 increase = np.max(np.diff(np.concatenate([[1.0], uL])))
-dtL = tL[1] - tL[0] if len(tL) > 1 else float("nan")
+nSub = int(np.argmax(onStep)) if onStep.any() else 0
 
 records = [
     validation.upper_bound(
         "max |u_large - u_reference|/u0 at the large steps", err.max(), 0.03,
-        note=f"rho_p/rho_f = {ratio:g}, large step {dtL / tauP:.3g} tau_p, reference "
-             f"{(tR[1] - tR[0]) / tauP:.3g} tau_p; worst at t = {tL[err.argmax()] / tauP:.3g} tau_p"),
-    validation.upper_bound("largest increase of u/u0 between large steps (monotone decay)",
-                           increase, 1e-4),
+        note=f"rho_p/rho_f = {ratio:g}, large step {dtL / tauP:.3g} tau_p (the first in "
+             f"{nSub + 1} start-up sub-steps), reference {(tR[1] - tR[0]) / tauP:.3g} tau_p; "
+             f"worst at t = {tL[err.argmax()] / tauP:.3g} tau_p"),
+    validation.upper_bound("largest increase of u/u0 between steps, start-up sub-steps included "
+                           "(monotone decay)", increase, 1e-4),
     validation.check("final u/u0 of the large step vs the box's momentum balance m_p u0/(m_p + m_f)",
                      uL[-1], uEnd, 0.1,
                      note=f"reference run ends at {uR[-1]:.4g} (still decaying where rho_p/rho_f = 1)"),
@@ -67,8 +72,8 @@ try:
 except ImportError:
     pass
 
-for t, a, b in zip(tL / tauP, uL, uRatL):
-    print(f"t/tau_p {t:8.3f}  large {a: .5f}  reference {b: .5f}")
+for t, a, b, on in zip(tL / tauP, uL, uRatL, onStep):
+    print(f"t/tau_p {t:8.3f}  large {a: .5f}  reference {b: .5f}{'' if on else '  (start-up sub-step)'}")
 validation.write("validation.json", records)
 failed = [r["check"] for r in records if r["required"] and not r["pass"]]
 if failed:
