@@ -14,9 +14,12 @@
 # first one. The runs are repeated REPS times (default 5), the two solvers
 # back to back in each repetition (alternating which goes first), and the
 # median of the per-repetition ratios is reported (this VM's speed drifts
-# by up to 25 % between minutes, so one run of each is no comparison). Writes
-# results.json and the stage breakdown that suspensionFoam prints at the
-# end.
+# by up to 25 % between minutes, so one run of each is no comparison).
+# Second estimate, robust to bursts of host load within a run: the median
+# of the timed steps' wall times (function object stepTimer, to the
+# microsecond, in both solvers), their ratio per repetition and the median
+# of those. Writes results.json and the stage breakdown that suspensionFoam
+# prints at the end.
 #
 # Same pressure solver in both (the tutorial's fvSolution, FFTPCG; its
 # controlDict loads libfftPoisson for pimpleFoam too), and the same memory
@@ -46,6 +49,10 @@ base="$work/base"
   rm -rf 0
   foamDictionary -entry endTime -set "$(awk "BEGIN{print ($warm + $steps + 1)*$dt}")" system/controlDict > /dev/null
   foamDictionary -entry writeInterval -set 100000 system/controlDict > /dev/null
+  # per-step wall and CPU time to the microsecond, in both solvers
+  foamDictionary -entry functions -add "{}" system/controlDict > /dev/null
+  foamDictionary -entry functions/stepTime \
+      -add "{ type stepTimer; libs (suspensionFunctionObjects); }" system/controlDict > /dev/null
   # Equal linear-solver work in both: without the particles pimpleFoam's
   # momentum residuals are larger (3 BiCGStab iterations per component
   # against suspensionFoam's 1 on this flow), so the tolerances alone would
@@ -106,6 +113,12 @@ def per_step(log):
     # to 3 % of a 2-rank step, so the mean over the steps after the first (set-up) is taken
     t = [float(x) for x in re.findall(r"^ExecutionTime = ([0-9.eE+-]+) s", open(log).read(), re.M)]
     return (t[-1] - t[0]) / (len(t) - 1), len(t) - 1
+def median_step(log):
+    # stepTimer's wall time per step, the first timed step (set-up) left out
+    d = os.path.join(os.path.dirname(log), "postProcessing", "stepTime")
+    rows = [l.split() for t in os.listdir(d) for l in open(os.path.join(d, t, "stepTimer.dat"))
+            if l.strip() and not l.startswith("#")]
+    return statistics.median(float(r[1]) for r in rows[1:])
 def p_iterations(log):
     return sum(int(n) for n in re.findall(r"Solving for p, .*No Iterations (\d+)", open(log).read()))
 cells = int(re.search(r"nCells:\s+(\d+)", open(os.path.join(work, "base", "log.blockMesh")).read()).group(1))
@@ -119,18 +132,26 @@ for np_ in (1, 2):
         case = {sv: os.path.join(work, f"{sv}_np{np_}_r{rep}", "log.run") for sv in ("pimpleFoam", "suspensionFoam")}
         p, n1 = per_step(case["pimpleFoam"])
         s, n2 = per_step(case["suspensionFoam"])
+        pm, sm = median_step(case["pimpleFoam"]), median_step(case["suspensionFoam"])
         reps.append({"pimpleFoam": p, "suspensionFoam": s, "ratio": s / p, "timedSteps": min(n1, n2),
+                     "medianStepWall": {"pimpleFoam": pm, "suspensionFoam": sm, "ratio": sm / pm},
                      "pressureIterations": {sv: p_iterations(case[sv]) for sv in case}, "log": case["suspensionFoam"]})
     p = statistics.median(r["pimpleFoam"] for r in reps)
     s = statistics.median(r["suspensionFoam"] for r in reps)
     ratio = statistics.median(r["ratio"] for r in reps)
+    ratioMedianStep = statistics.median(r["medianStepWall"]["ratio"] for r in reps)
     runs[key] = {"pimpleFoam": p, "suspensionFoam": s, "ratio": ratio,
-                 "ratioPerRepetition": [r["ratio"] for r in reps], "timedSteps": reps[0]["timedSteps"],
+                 "ratioPerRepetition": [r["ratio"] for r in reps],
+                 "ratioMedianStep": ratioMedianStep,
+                 "ratioMedianStepPerRepetition": [r["medianStepWall"]["ratio"] for r in reps],
+                 "timedSteps": reps[0]["timedSteps"],
                  "pressureIterations": reps[0]["pressureIterations"],
                  "repetitions": [{k: v for k, v in r.items() if k != "log"} for r in reps]}
     each = ", ".join("%.3f" % r["ratio"] for r in reps)
     print(f"{key}: pimpleFoam {p:.3f} s/step, suspensionFoam {s:.3f} s/step (medians), ratio {ratio:.3f} "
           f"(per repetition: {each})")
+    each = ", ".join("%.3f" % r["medianStepWall"]["ratio"] for r in reps)
+    print(f"{key}: median step's wall time, ratio {ratioMedianStep:.3f} (per repetition: {each})")
     # stage breakdown of the repetition with the median suspensionFoam step
     mid = sorted(reps, key=lambda r: r["suspensionFoam"])[len(reps) // 2]
     log = open(mid["log"]).read()
