@@ -57,6 +57,7 @@ Foam::particleSuspension::particleSuspension
     ids_(),
     loads_(),
     maxOverlapOverD_(0),
+    warnedSinglePassMismatch_(false),
     shearCell_()
 {
     buildSystem(kinematicViscosity);
@@ -176,14 +177,35 @@ bool Foam::particleSuspension::advance
         {
             return false;
         }
+        // Iterations asked for and not converged: every step. One pass
+        // (the default) does not iterate, so its mismatch is no failure; it
+        // is warned of once, each step's is on the log line below
         if (coupling_.mismatch() > ib_.couplingTolerance())
         {
-            WarningInFunction
-                << "Coupling iterations not converged in " << pass
-                << " fluid passes (couplingIterations in "
-                << dict_.name() << "): momentum mismatch "
-                << coupling_.mismatch() << " of the largest particle"
-                << " momentum, tolerance " << ib_.couplingTolerance() << endl;
+            if (ib_.couplingIterations() > 1)
+            {
+                WarningInFunction
+                    << "Coupling iterations not converged in " << pass
+                    << " fluid passes (couplingIterations in "
+                    << dict_.name() << "): momentum mismatch "
+                    << coupling_.mismatch() << " of the largest particle"
+                    << " momentum, tolerance " << ib_.couplingTolerance()
+                    << endl;
+            }
+            else if (!warnedSinglePassMismatch_)
+            {
+                warnedSinglePassMismatch_ = true;
+                WarningInFunction
+                    << "One coupling pass per step (couplingIterations 1 in "
+                    << dict_.name() << ") leaves fluid and particles "
+                    << "disagreeing on " << coupling_.mismatch()
+                    << " of the largest particle momentum (tolerance "
+                    << ib_.couplingTolerance() << "). Warned once: each "
+                    << "step's mismatch is on its 'particleSuspension:' log "
+                    << "line; couplingIterations N > 1 iterates towards "
+                    << "agreement (doc/immersedBoundary.md, 'Semi-implicit "
+                    << "coupling')" << endl;
+            }
         }
         // (assigned into the same object: function objects hold it)
         *dem_ = std::move(*trial);

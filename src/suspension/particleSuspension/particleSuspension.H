@@ -96,6 +96,10 @@ class particleSuspension
         //- Largest contact overlap / d seen in this run (log only)
         scalar maxOverlapOverD_;
 
+        //- Whether the mismatch left by a single coupling pass per step
+        //  (couplingIterations 1) has been warned of (log only: once a run)
+        bool warnedSinglePassMismatch_;
+
         //- Coupling iterations of the semi-implicit coupling (this step)
         semiImplicitCoupling coupling_;
 
