@@ -71,6 +71,15 @@ immersedBoundary* ib = nullptr;
         // compares the viscosity bit for bit.
         const scalarField nuCells(laminarTransport.nu()().primitiveField());
         const scalar nuMax = gMax(nuCells), nuMin = gMin(nuCells);
+        // (first: with nu <= 0 the uniformity test below reads the wrong
+        // way round, and the forcing and the lubrication scale with nu)
+        if (!(nuMin > 0))
+        {
+            FatalIOErrorInFunction(laminarTransport)
+                << "Entry 'nu' in " << laminarTransport.name() << " = "
+                << nuMin << " m^2/s: the particle coupling needs nu > 0"
+                << exit(FatalIOError);
+        }
         if (nuMax > nuMin*(1 + 1e-12))
         {
             FatalErrorInFunction

@@ -67,6 +67,7 @@ int main(int argc, char *argv[])
     #include "createMesh.H"
     #include "createControl.H"
     #include "createTimeControls.H"
+    #include "checkControls.H"
     #include "createFields.H"
     #include "initContinuityErrs.H"
 
@@ -90,6 +91,7 @@ int main(int argc, char *argv[])
     while (runTime.run())
     {
         #include "readTimeControls.H"
+        #include "checkControls.H"
         #include "CourantNo.H"
         #include "setDeltaT.H"
         #include "setStartUpDeltaT.H"
