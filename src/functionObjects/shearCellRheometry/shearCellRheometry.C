@@ -414,6 +414,16 @@ bool Foam::functionObjects::shearCellRheometry::read(const dictionary& dict)
             << "Entry 'interval' in " << dict.name() << " = " << interval_
             << " must be >= 1" << exit(FatalIOError);
     }
+    // K_phi = J + alphaPhi I^2 with alphaPhi = 1/St_{v->i} (Trulsson et al.
+    // 2012; Tapia et al. 2022; the seed, sec. III): a transition Stokes
+    // number is positive, and a negative alphaPhi can make K negative,
+    // which the fits and the log-scale plots cannot take
+    if (!(alphaPhi_ >= 0) || !std::isfinite(alphaPhi_))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'alphaPhi' in " << dict.name() << " = " << alphaPhi_
+            << " must be >= 0" << exit(FatalIOError);
+    }
     if (dict.found("steadyStrain"))
     {
         const FixedList<scalar, 2> w(dict.get<FixedList<scalar, 2>>("steadyStrain"));
