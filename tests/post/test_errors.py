@@ -138,6 +138,17 @@ class EmptyOrMissing(unittest.TestCase):
         proc = postutil.run_cli("collect")
         self.assertEqual(proc.returncode, 2)
 
+    def test_negative_alpha_phi(self):
+        # alpha_phi = 1/St_{v->i}: a negative (or nan) value is refused before
+        # anything is read or written
+        for value in ("-0.1", "nan"):
+            with tempfile.TemporaryDirectory(prefix="postAlpha") as root:
+                out = os.path.join(root, "out")
+                proc = postutil.run_cli("collect", root, "-o", out, "--alpha-phi", value)
+                self.assertEqual(proc.returncode, 2, proc.stderr)
+                self.assertIn(f"--alpha-phi {value} must be >= 0", proc.stderr)
+                self.assertFalse(os.path.exists(out))
+
 
 if __name__ == "__main__":
     unittest.main()
