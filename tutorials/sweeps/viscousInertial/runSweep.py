@@ -393,6 +393,13 @@ def main():
                     help="the resolution and size check (d/h = 10; the seed's cell) in cases_check/")
     ap.add_argument("-dry-run", action="store_true", help="list the points and their cost only")
     args = ap.parse_args()
+    # (-parallel 0 divided by zero below; -jobs 0 started nothing and waited)
+    if args.parallel < 1:
+        ap.error(f"-parallel {args.parallel}: needs at least 1 rank")
+    if args.jobs is not None and args.jobs < 1:
+        ap.error(f"-jobs {args.jobs}: needs at least 1 point at a time")
+    if not (math.isfinite(args.strain) and args.strain > 0):
+        ap.error(f"-strain {args.strain:g}: needs a number of strain units > 0")
     if args.jobs is None:
         args.jobs = max(1, (os.cpu_count() or 1) // args.parallel)
 
