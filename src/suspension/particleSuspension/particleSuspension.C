@@ -144,6 +144,29 @@ void Foam::particleSuspension::beginStep(volVectorField& U)
 }
 
 
+void Foam::particleSuspension::advanceDEM
+(
+    dem::System& system,
+    const scalar dt
+) const
+{
+    try
+    {
+        system.advance(dt);
+    }
+    catch (const std::exception& err)
+    {
+        FatalErrorInFunction
+            << "libdem stopped in the DEM sub-steps of the step to time "
+            << mesh_.time().timeName() << " (deltaT " << dt << " s, "
+            << dict_.name() << "): " << err.what() << nl
+            << "    The last written time is complete; restart from it"
+            << " (with a smaller deltaT or other DEM settings)"
+            << exit(FatalError);
+    }
+}
+
+
 bool Foam::particleSuspension::advance
 (
     const UList<immersedBoundary::load>& loads,
@@ -165,7 +188,7 @@ bool Foam::particleSuspension::advance
             loads, *trial, dt,
             ib_.couplingRelaxation() == "backwardEuler"
         );
-        trial->advance(dt);
+        advanceDEM(*trial, dt);
         if
         (
            !coupling_.converged
@@ -226,7 +249,7 @@ bool Foam::particleSuspension::advance
             // otherwise be held after adjustTimeStep lowers dt
             dem_->setExternalDrag(i, 0, 0);
         }
-        dem_->advance(dt);
+        advanceDEM(*dem_, dt);
     }
 
     // Largest overlap of the step's last sub-step, relative to the smaller

@@ -136,6 +136,11 @@ class particleSuspension
         //- Update the DEM walls' velocities from U on the wall patches
         void updateWallVelocities(const volVectorField& U);
 
+        //- system.advance(dt), a libdem error (a solve that did not
+        //  converge, a bad value) as a FatalError naming the time instead
+        //  of an uncaught exception (std::terminate, abort)
+        void advanceDEM(dem::System& system, const scalar dt) const;
+
         //- Read the restart state of the start time, if any
         void readRestart();
 
