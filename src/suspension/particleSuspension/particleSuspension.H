@@ -133,6 +133,10 @@ class particleSuspension
         //- Validate the DEM set-up (errors on the dictionary they are about)
         void initialiseSystem(const dictionary& pDict);
 
+        //- The smallest sphere against the mesh spacing: d/h < 2 is a
+        //  FatalIOError (not represented), d/h < 4 a warning
+        void checkResolution(const dictionary& pDict) const;
+
         //- Update the DEM walls' velocities from U on the wall patches
         void updateWallVelocities(const volVectorField& U);
 

@@ -452,6 +452,7 @@ void Foam::particleSuspension::buildSystem(const scalar nu)
     addRigidGroups(rows.size());
     addMeshWalls();
     initialiseSystem(pDict);
+    checkResolution(pDict);
 
     Info<< "particleSuspension: " << rows.size() << " particles, "
         << dem_->walls().size() << " walls, " << dem_->groups().size()
@@ -560,6 +561,53 @@ void Foam::particleSuspension::addRigidGroups(const label nParticles)
                 << "Invalid rigid group in " << d.name() << ": " << err.what()
                 << exit(FatalIOError);
         }
+    }
+}
+
+
+void Foam::particleSuspension::checkResolution(const dictionary& pDict) const
+{
+    // The immersed boundary resolves a sphere on the mesh: its solid
+    // fraction, forcing layer and interface penalty were calibrated and
+    // validated at d/h = 6-20 (doc/immersedBoundary.md, "Validation status").
+    // Below 2 cells across a sphere is not represented at all (the level
+    // set covers a cell or two, the coupling's resistance tensor is
+    // round-off: "Complex eigenvalues detected"); below 4 the drag errors
+    // grow well beyond the validated few per cent.
+    const dem::ParticleStore& P = dem_->particles();
+    label smallest = -1;
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        if (smallest < 0 || P.radius[i] < P.radius[smallest])
+        {
+            smallest = label(i);
+        }
+    }
+    if (smallest < 0)
+    {
+        return;
+    }
+    const scalar d = 2*P.radius[smallest];
+    const scalar dOverH = d/ib_.cellSize();
+    const scalar errorBelow = 2, warnBelow = 4;
+    if (dOverH < errorBelow)
+    {
+        FatalIOErrorInFunction(pDict)
+            << "Invalid particle set-up in " << particleSource(pDict).c_str()
+            << ": particle " << smallest << " (d = " << d << " m) spans d/h = "
+            << dOverH << " cells of the mesh (h = " << ib_.cellSize() << " m);"
+            << " the immersed boundary needs d/h >= " << errorBelow
+            << " to represent a sphere (validated at d/h 6-20,"
+            << " doc/immersedBoundary.md): refine the mesh" << exit(FatalIOError);
+    }
+    if (dOverH < warnBelow)
+    {
+        WarningInFunction
+            << "Particle " << smallest << " (d = " << d << " m) spans only d/h = "
+            << dOverH << " cells of the mesh (h = " << ib_.cellSize() << " m): the"
+            << " immersed boundary is validated at d/h 6-20 (drag within a few"
+            << " per cent, doc/immersedBoundary.md); expect larger errors"
+            << endl;
     }
 }
 
