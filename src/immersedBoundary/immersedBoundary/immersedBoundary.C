@@ -683,8 +683,11 @@ void Foam::immersedBoundary::couplingCoefficients
             }
             const vector ri = C[i] - imageCentres_[p][cv.image];
             const scalar diag = V[i]*A[i]*wi - rDeltaT*cv.alpha*V[i];
+            // The neighbours' sum of c_n ((r_i.r_n) I - r_n r_i^T) is
+            // (r_i.S) I - S r_i^T with S = sum c_n r_n: accumulated as the
+            // vector S (r_i is the same for all of them)
             scalar kt = diag;
-            tensor kr = diag*((ri & ri)*I - (ri*ri));
+            vector S = diag*ri;
             for (const label facei : cells[i])
             {
                 if (facei >= nInternal)
@@ -703,10 +706,10 @@ void Foam::immersedBoundary::couplingCoefficients
                 const scalar c = a*alphaForcing_[nb]*wn;
                 const vector rn = C[nb] - imageCentres_[p][cvs[kn].image];
                 kt += c;
-                kr += c*((ri & rn)*I - (rn*ri));
+                S += c*rn;
             }
             Kt += wi*afi*kt;
-            Kr += wi*afi*kr;
+            Kr += wi*afi*((ri & S)*I - (S*ri));
         }
         for (const cover& cv : cvs)
         {
